@@ -1,12 +1,22 @@
 """drape(outfit, body frames) -> draped garments + quality gates, cached on disk by key.
 
-Pure Python around one Blender call (cloth_render/blender/cloth.py): flats are graded to
-the body, meshed and placed (cloth_render/garments/), sewn with gravity off, settled in
-the rest pose, carried through the pose transition, then gated:
-  - fraction of cloth vertices inside the final body  <= max_inside_fraction
-  - largest gap between sewn vertex pairs              <= max_seam_gap_m
-  - p99 of edge length / flat length                   <= max_stretch_p99
-  - finite, no vertex flung away (explosion)
+Pure Python around two Blender runs (cloth_render/blender/cloth.py); docs/garments.md has
+the measurements behind every step:
+  1. flats graded to the body inflated by the cloth's collision offset, meshed and placed
+     round it (cloth_render/garments/);
+  2. sewing: sewing springs pull the panels shut on a slimmer dress form (the rest-pose
+     body shrunk by sew_inset_m) under reduced gravity; the best-closed frame is kept;
+  3. welding: every sewn vertex pair becomes one vertex (a welded seam cannot open); the
+     rest shape is the sewn shape relaxed to the flat edge lengths;
+  4. the welded garment settles on the real rest-pose body, follows the pose transition and
+     holds the target pose;
+  5. clean-up: over-long edges are shortened and vertices pushed out of the skin where the
+     arm closing on the torso caught the cloth (cleanup_rounds; 0 = the raw simulation);
+  6. gates on the result against the final body:
+     - fraction of cloth vertices inside the final body  <= max_inside_fraction
+     - largest gap between sewn vertex pairs when welded  <= max_seam_gap_m
+     - p99 of edge length / flat length                   <= max_stretch_p99
+     - finite, no vertex flung away (explosion)
 A failing drape is simulated again with a new seed (start jitter) up to `retries` times;
 the result that is returned carries the last gate report and its reason.  Results (passing
 or not) are cached under cache_dir/<key[:2]>/<key>.npz, the key hashing outfit, body
@@ -30,9 +40,10 @@ from .garments.fabrics import Fabric, load_fabrics
 from .garments.body import BodySurface, vertex_normals
 from .garments.gates import GateReport, GateThresholds, measure, weld
 from .garments.spec import OutfitSpec
+from .garments.start import resolve, welded_start
 from .garments.welding import WeldMap, flat_edge_lengths, relax_rest, weld_map
 
-DRAPE_VERSION = 1  # bump when the simulation recipe changes what a key produces
+DRAPE_VERSION = 2  # bump when the simulation recipe changes what a key produces
 
 
 def _code_hash() -> str:
@@ -52,8 +63,8 @@ CODE_HASH = _code_hash()
 class DrapeSettings:
     """Sim settings; the lead's config DrapeSection carries the same names (extra ones default)."""
 
-    sew_frames: int = 12             # gravity off, seams pull shut
-    settle_frames: int = 30          # rest pose with gravity
+    sew_frames: int = 12             # sewing springs pull the seams shut (a third of it: warm-up)
+    settle_frames: int = 30          # welded garment, rest pose, gravity
     hold_frames: int = 5             # after the transition, target pose
     quality_steps: int = 5           # solver steps per frame
     collision_quality: int = 5       # 5 keeps skin from poking through during pose changes
@@ -64,12 +75,12 @@ class DrapeSettings:
     collision_distance_m: float = 0.005
     self_distance_m: float = 0.004
     sewing_force_max: float = 0.0    # 0 = Blender's uncapped sewing force
+    body_thickness_m: float = 0.003  # the body's outer collision thickness (cloth rests at distance + this)
+    sew_inset_m: float = 0.012       # sewing happens on the rest body shrunk by this much
+    sew_gravity: float = 0.3         # share of gravity while sewing: the garment settles onto shoulders/hips
     rest_relax_iterations: int = 60  # welded rest shape: edge lengths relaxed towards the flat ones
-    body_thickness_m: float = 0.003  # the body's outer collision thickness
-    body_use_normal: bool = False    # push cloth out along the body normal (not the nearest side)
-    sew_inset_m: float = 0.012       # sewing happens on the body shrunk by this much
-    start_relax_rounds: int = 8      # push out of the body + relax edge lengths, this many times
-    sew_gravity: float = 0.3         # share of gravity while sewing: the garment settles onto the shoulders/hips
+    start_relax_rounds: int = 8      # welded start: push out of the body + relax edge lengths, rounds
+    cleanup_rounds: int = 8          # after the pose: shorten over-long edges + push out of the skin
     jitter_m: float = 0.002          # seed-driven start perturbation (the retry changes it)
     retries: int = 1
     max_inside_fraction: float = 0.005
@@ -208,17 +219,24 @@ def _cloth_params(prep: PreparedOutfit, s: DrapeSettings, n_vertices: int) -> tu
     collision = {"collision_quality": s.collision_quality, "distance_min": s.collision_distance_m,
                  "friction": main.friction, "use_self_collision": bool(s.self_collision and multi),
                  "self_distance_min": s.self_distance_m, "self_friction": main.self_friction}
-    body = {"thickness_outer": s.body_thickness_m, "cloth_friction": main.friction, "damping": 0.5,
-            "use_normal": s.body_use_normal}
+    body = {"thickness_outer": s.body_thickness_m, "cloth_friction": main.friction, "damping": 0.5}
     return cloth, collision, body
 
 
 def sew_job(prep: PreparedOutfit, body_frames: np.ndarray, body_faces: np.ndarray, s: DrapeSettings,
             rng: np.random.Generator):
-    """Phase 1: the panels pull shut on sewing springs around the still rest-pose body, no gravity."""
+    """Phase 1: the panels pull shut on sewing springs round a slimmer copy of the rest body.
+
+    Sewing springs are only as stiff as the cloth, so where the garment is tight on the body
+    a seam stays open by about one edge's stretch; on a form sew_inset_m slimmer nothing is
+    tight and seams close to millimetres.  Frames from the first third on are recorded.
+    """
     from .blender.cloth import ClothJob
 
     cloth, collision, body = _cloth_params(prep, s, len(prep.start))
+    # garments sew independently: an inner layer must not hold an outer one's seams open
+    # (the welded start pushes each layer out of the one below before the pose simulation)
+    collision["use_self_collision"] = False
     start = prep.start + rng.normal(0.0, s.jitter_m, prep.start.shape) if s.jitter_m > 0 else prep.start
     rest_body = np.asarray(body_frames[0], np.float64)
     if s.sew_inset_m > 0:  # a slimmer dress form: no seam is held open by a tight fit
@@ -254,18 +272,37 @@ def pose_job(prep: PreparedOutfit, wm: WeldMap, sewn: np.ndarray, body_frames: n
     cloth, collision, body = _cloth_params(prep, s, wm.n_welded)
     edges, lengths = flat_edge_lengths(wm, prep.faces, prep.rest)
     rest = relax_rest(wm.merge(sewn), edges, lengths, iterations=s.rest_relax_iterations)
-    # The start: the relaxed shape moved out of the real body (it was sewn on a slimmer form),
-    # relaxed again between pushes so the extra girth spreads over the garment instead of
-    # stretching wherever it touched the form (friction would keep that stretch).
-    surface = BodySurface(body_frames[0], body_faces)
-    clear = 1.25 * s.skin_offset_m  # edges between vertices at the offset dip below it on convex skin
-    start = surface.push_out(rest, clear)
-    for _ in range(s.start_relax_rounds):
-        start = surface.push_out(relax_rest(start, edges, lengths, iterations=10), clear)
+    layer = welded_layers(prep, wm)
+    # 1.25: edges between vertices at the offset dip below it on convex skin; Blender's
+    # cloth-cloth distance is twice self_distance
+    start = welded_start(rest, wm.faces, edges, lengths, BodySurface(body_frames[0], body_faces), layer,
+                         1.25 * s.skin_offset_m, 2.5 * s.self_distance_m, s.start_relax_rounds)
     frames = schedule(body_frames, s)
     return ClothJob(start=start, rest=rest, faces=wm.faces, sew_pairs=np.zeros((0, 2), np.int32),
                     body_faces=np.asarray(body_faces), body_frames=frames, cloth=cloth, collision=collision,
                     body_collision=body, gravity=1.0, record=(len(frames) - 1,))
+
+
+def welded_layers(prep: PreparedOutfit, wm: WeldMap) -> np.ndarray:
+    """(W,) outfit layer of every welded vertex."""
+    layer = np.zeros(wm.n_welded, np.int64)
+    for g in prep.garments:
+        layer[wm.new_id[g.offset:g.offset + len(g.start)]] = g.spec.layer
+    return layer
+
+
+def clean_up(prep: PreparedOutfit, wm: WeldMap, final: np.ndarray, body: np.ndarray, body_faces: np.ndarray,
+             s: DrapeSettings) -> np.ndarray:
+    """Collision clean-up of the simulated (welded) garment on the final body.
+
+    Where the arm closes on the torso Blender's cloth gets caught between the two (or under
+    the skin where the skinned body itself overlaps) and is dragged along, over-stretched.
+    A few rounds of shortening over-long edges (short ones are left alone, so folds stay)
+    and pushing vertices out of the skin and out of the layer below release it.
+    """
+    edges, lengths = flat_edge_lengths(wm, prep.faces, prep.rest)
+    return resolve(final, wm.faces, edges, lengths, BodySurface(body, body_faces), welded_layers(prep, wm),
+                   0.5 * s.skin_offset_m, 2.0 * s.self_distance_m, s.cleanup_rounds, stretch_only=True)
 
 
 def _result(prep: PreparedOutfit, final: np.ndarray, gates: GateReport, key: str) -> DrapeResult:
@@ -306,7 +343,10 @@ def drape(outfit: OutfitSpec, body_frames: np.ndarray, body_faces: np.ndarray, s
     for attempt in range(1 + max(0, s.retries)):
         sewn = best_sewn(_simulate(sew_job(prep, body_frames, body_faces, s,
                                            np.random.default_rng([int(seed), attempt]))), prep.sew_pairs)
-        final = wm.split(_last(_simulate(pose_job(prep, wm, sewn, body_frames, body_faces, s))))
+        final = _last(_simulate(pose_job(prep, wm, sewn, body_frames, body_faces, s)))
+        if s.cleanup_rounds > 0:
+            final = clean_up(prep, wm, final, body_frames[-1], body_faces, s)
+        final = wm.split(final)
         gates = measure(final, prep.faces, prep.rest, prep.sew_pairs, body_frames[-1], body_faces,
                         s.thresholds(), sewn=sewn)
         if gates.passed:

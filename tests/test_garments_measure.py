@@ -40,6 +40,7 @@ def test_anny_measurements_are_anthropometrically_plausible(anny_rest):
     assert 0.40 < m.crotch_z / h < 0.52 and 0.78 < m.shoulder_z / h < 0.88
     assert 60 < m.waist_cm < m.hip_cm < 130 and 70 < m.chest_cm < 130
     assert 30 < m.neck_cm < 50 and 20 < m.upper_arm_cm < 40 and 12 < m.wrist_cm < m.upper_arm_cm
+    assert m.upper_arm_cm < m.arm_root_cm < 55  # the deltoid is the arm's widest part
     assert m.thigh_cm > m.knee_cm > m.ankle_cm
     # left arm on +X, mirrored on -X, pointing down and out in the A-pose
     for arm, sign in ((m.arm_l, 1), (m.arm_r, -1)):

@@ -55,3 +55,16 @@ def test_relax_rest_restores_flat_lengths():
     np.testing.assert_allclose(got, lengths, rtol=0.03)
     before = np.linalg.norm(start[edges[:, 0]] - start[edges[:, 1]], axis=1)
     assert np.abs(before / lengths - 1).max() > 0.25
+
+
+def test_stretch_only_relaxation_shortens_long_edges_and_keeps_short_ones():
+    # a chain of three edges of rest length 1: one stretched to 1.6, one folded to 0.5
+    x = np.array([[0, 0, 0], [1.6, 0, 0], [2.1, 0, 0], [3.1, 0, 0]], float)
+    edges = np.array([[0, 1], [1, 2], [2, 3]])
+    out = relax_rest(x, edges, np.ones(3), iterations=200, stretch_only=True)
+    got = np.linalg.norm(out[edges[:, 1]] - out[edges[:, 0]], axis=1)
+    assert got[0] == pytest.approx(1.0, abs=0.02)
+    np.testing.assert_allclose(out[2:], x[2:])  # the folded edge pushes nothing apart
+    assert got[1] < 1.0
+    both = relax_rest(x, edges, np.ones(3), iterations=200)
+    np.testing.assert_allclose(np.linalg.norm(both[edges[:, 1]] - both[edges[:, 0]], axis=1), 1.0, atol=0.02)

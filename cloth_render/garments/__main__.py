@@ -107,44 +107,68 @@ def cmd_check(a) -> int:
     return 1 if failures else 0
 
 
-def cmd_rates(a) -> int:
-    """Gate pass rates per garment type over random bodies, poses and models (runs Blender).
+def _rate_settings(a):
+    """Drape settings and transition frames: a pipeline config's drape section, or the flags."""
+    from ..drape import DrapeSettings
 
-    Poses are drawn as the generator draws them (spec.draw_drape): a library pose repaired
-    or redrawn until the body does not pass through itself (avatars/fit.py).
+    if a.config:
+        from ..config import load
+        from ..configio import to_dict
+
+        cfg = load(a.config)
+        d = dict(to_dict(cfg.drape), cache_dir=a.cache_dir, retries=a.retries)
+        return DrapeSettings.from_any(d), cfg.drape.transition_frames
+    return DrapeSettings(resolution_m=a.resolution, cache_dir=a.cache_dir, retries=a.retries), a.frames
+
+
+def cmd_rates(a) -> int:
+    """Gate pass rates per garment type (or per outfit) over random bodies, poses and models.
+
+    Runs Blender. Poses are drawn as the generator draws them (spec.draw_drape): a library
+    pose repaired or redrawn until the body does not pass through itself (avatars/fit.py).
     """
     from ..avatars import draw_body, get_model, load_body_ranges, load_pose_library
     from ..avatars.fit import draw_fitting_pose
-    from ..drape import DrapeSettings, drape
-    from .catalogue import garment_spec, load_catalogue
+    from ..drape import drape
+    from .catalogue import draw_outfit, garment_spec, load_catalogue
     from .spec import OutfitSpec
 
     cat = load_catalogue(a.manifest, a.fabrics)
     model, ranges, lib = get_model(), load_body_ranges(), load_pose_library()
     rng = np.random.default_rng(a.seed)
-    s = DrapeSettings(resolution_m=a.resolution, cache_dir=a.cache_dir, retries=a.retries)
+    s, n_frames = _rate_settings(a)
+    if a.outfits:
+        jobs = [(None, k) for k in range(a.outfits)]
+    else:
+        jobs = [(t, k) for t in (a.types or cat.types) for k in range(a.per_type)]
     report = {}
-    jobs = [(t, k) for t in (a.types or cat.types) for k in range(a.per_type)]
     for t, k in tqdm(jobs, desc="drapes"):
-        models = [x for x in cat.models if x.garment_type == t]
-        mdl = models[int(rng.integers(len(models)))]
+        if t is None:
+            outfit = draw_outfit(rng, cat)
+        else:
+            models = [x for x in cat.models if x.garment_type == t]
+            outfit = OutfitSpec((garment_spec(models[int(rng.integers(len(models)))], 0),))
+        name = "+".join(g.garment_type for g in outfit.garments)
         body = draw_body(rng, ranges)
         pose, _ = draw_fitting_pose(rng, body, lib)
-        frames = model.transition(body, pose, a.frames)
+        frames = model.transition(body, pose, n_frames)
         t0 = time.perf_counter()
-        res = drape(OutfitSpec((garment_spec(mdl, 0),)), frames, model.faces, s, seed=k)
-        r = report.setdefault(t, {"n": 0, "passed": 0, "seconds": [], "vertices": [], "failures": []})
+        res = drape(outfit, frames, model.faces, s, seed=k)
+        r = report.setdefault(name, {"n": 0, "passed": 0, "seconds": [], "vertices": [], "failures": []})
         r["n"] += 1
         r["passed"] += int(res.gates.passed)
         r["seconds"].append(round(time.perf_counter() - t0, 1))
         r["vertices"].append(int(sum(len(g.vertices) for g in res.garments)))
         if not res.gates.passed:
-            r["failures"].append(f"{mdl.model_id} pose {pose.name}: {res.gates.reason}")
-    for t, r in report.items():
-        print(f"{t:10s} pass {r['passed']}/{r['n']}  s/drape median {np.median(r['seconds']):.0f}"
+            ids = "+".join(g.model_id for g in outfit.garments)
+            r["failures"].append(f"{ids} pose {pose.name}: {res.gates.reason}")
+    total = sum(r["passed"] for r in report.values()), sum(r["n"] for r in report.values())
+    for t, r in sorted(report.items()):
+        print(f"{t:24s} pass {r['passed']}/{r['n']}  s/drape median {np.median(r['seconds']):.1f}"
               f"  vertices median {int(np.median(r['vertices']))}")
         for f in r["failures"]:
             print("    ", f)
+    print(f"all: {total[0]}/{total[1]} passed")
     if a.out:
         Path(a.out).write_text(json.dumps(report, indent=1))
     return 0
@@ -189,6 +213,11 @@ def main(argv=None) -> int:
     rt.add_argument("--frames", type=int, default=20)
     rt.add_argument("--resolution", type=float, default=0.025)
     rt.add_argument("--retries", type=int, default=0, help="re-simulations with a new seed after a failure")
+    rt.add_argument("--outfits", type=int, default=0,
+                    help="drape this many outfits drawn like the generator's (bottom + top, dress, + jacket) "
+                         "instead of single garments per type")
+    rt.add_argument("--config", default="", help="take sim settings and transition frames from this pipeline "
+                                                 "YAML's drape section (e.g. pipelines/smoke.yaml)")
     rt.add_argument("--cache-dir", default=".cache/drapes")
     rt.add_argument("--seed", type=int, default=0)
     rt.add_argument("--out", default="", help="JSON report path")

@@ -75,6 +75,7 @@ class BodyMeasurements:
     knee_cm: float
     ankle_cm: float
     upper_arm_cm: float
+    arm_root_cm: float           # round the arm just below the shoulder (deltoid), 10 % down the arm
     wrist_cm: float
     shoulder_half_width: float   # metres, centre to shoulder point
     neck_half_width: float       # metres
@@ -245,9 +246,9 @@ def measure_body(vertices: np.ndarray, faces: np.ndarray) -> BodyMeasurements:
         x = legs["l"].bottom[0] + t * (legs["l"].top[0] - legs["l"].bottom[0])
         return girth_cm(sl.part_at(z, x))
 
-    def arm_girth(t: float) -> float:
+    def arm_girth(t: float, r_max: float = 0.12) -> float:
         c, axis = arms["l"].at(t * arms["l"].length())
-        return girth_cm(limb_section(sl, c, axis)[1])
+        return girth_cm(limb_section(sl, c, axis, r_max)[1])
 
     neck = torso[i_neck]
     return BodyMeasurements(
@@ -256,6 +257,7 @@ def measure_body(vertices: np.ndarray, faces: np.ndarray) -> BodyMeasurements:
         ankle_z=ankle_z, hip_cm=float(girths[i_hip]), waist_cm=float(girths[i_waist]),
         chest_cm=float(girths[i_chest]), neck_cm=girth_cm(neck), thigh_cm=leg_girth(crotch_z - 0.04),
         knee_cm=leg_girth(knee_z), ankle_cm=leg_girth(ankle_z + 0.04), upper_arm_cm=arm_girth(0.25),
+        arm_root_cm=arm_girth(0.1, 0.09),
         wrist_cm=arm_girth(0.97), shoulder_half_width=shoulder_half_width,
         neck_half_width=0.5 * float(np.ptp(neck[:, 0])), arm_l=arms["l"], arm_r=arms["r"],
         leg_l=legs["l"], leg_r=legs["r"])

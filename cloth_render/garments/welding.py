@@ -69,20 +69,26 @@ def flat_edge_lengths(wm: WeldMap, faces: np.ndarray, rest: np.ndarray) -> tuple
 
 
 def relax_rest(x: np.ndarray, edges: np.ndarray, lengths: np.ndarray, iterations: int = 60,
-               omega: float = 1.5) -> np.ndarray:
+               omega: float = 1.5, stretch_only: bool = False) -> np.ndarray:
     """Move vertices so edge lengths approach `lengths` (Jacobi edge projections, no forces).
 
     Starting from the sewn shape, which already has flat lengths away from the seams, this
-    only irons out the stretch the sewing springs left next to the seams.
+    only irons out the stretch the sewing springs left next to the seams.  stretch_only:
+    shorten over-long edges but leave short ones (folds and wrinkles stay).
     """
     x = np.array(x, np.float64)
+    if stretch_only:
+        omega = min(omega, 1.0)  # over-relaxing would overshoot into compression, never undone
     a, b = edges[:, 0], edges[:, 1]
     count = np.bincount(edges.ravel(), minlength=len(x)).astype(np.float64)[:, None]
     count = np.maximum(count, 1.0)
     for _ in range(iterations):
         d = x[b] - x[a]
         ln = np.maximum(np.linalg.norm(d, axis=1), 1e-12)
-        corr = (0.5 * (ln - lengths) / ln)[:, None] * d
+        excess = ln - lengths
+        if stretch_only:
+            excess = np.maximum(excess, 0.0)
+        corr = (0.5 * excess / ln)[:, None] * d
         acc = np.zeros_like(x)
         np.add.at(acc, a, corr)
         np.add.at(acc, b, -corr)

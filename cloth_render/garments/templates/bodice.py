@@ -20,6 +20,9 @@ from ..flat import Edge, GarmentFlat, Panel, Placement, Seam, curve, mirror_pane
 from ..measure import BodyMeasurements
 
 
+NECK_BASE_CM = 1.5
+
+
 @dataclass(frozen=True)
 class BodiceShape:
     """Half-widths (cm) at heights (cm above the hem) from the hem to the underarm."""
@@ -62,9 +65,12 @@ def shape_for(m: BodyMeasurements, hem_z: float, chest_ease: float, armhole_drop
                 prof.append((y, hwz))
         hem_hw = (hip_hw if hem_z <= m.hip_z else (waist_hw if hem_z >= m.waist_z else 0.5 * (hip_hw + waist_hw)))
         prof = [(0.0, hem_hw + hem_flare)] + prof + [(underarm_y, chest_hw)]
+    # The neck point sits at the base of the neck, NECK_BASE_CM out from the mid-neck width
+    # (neck_half_width is measured where the neck is narrowest; a neckline that small rides
+    # up the neck and hangs the garment from the throat).
     return BodiceShape(tuple(prof), shoulder_y, m.shoulder_half_width * cm + 1.0 + shoulder_ext,
-                       shoulder_y + max(2.0, (m.neck_z - m.shoulder_z) * cm + 2.5),
-                       m.neck_half_width * cm + neck_ease, front_neck_depth, 2.0, hem_z)
+                       shoulder_y + max(1.5, (m.neck_z - m.shoulder_z) * cm + 0.5),
+                       m.neck_half_width * cm + NECK_BASE_CM + neck_ease, front_neck_depth, 2.0, hem_z)
 
 
 def _right_half(s: BodiceShape, neck_depth: float) -> list[Edge]:
@@ -122,7 +128,9 @@ def sleeve_panels(m: BodyMeasurements, s: BodiceShape, length_frac: float, ease_
     """Left and right set-in sleeves for the bodice's armholes."""
     armhole = polyline_length(np.array(_right_half(s, s.front_neck_depth)[2].points))
     target = armhole * (1.0 + cap_ease)
-    width = min(m.upper_arm_cm + ease_cm, 2.0 * 0.93 * target)
+    # at least round the deltoid just below the cap: a sleeve drafted on the biceps alone
+    # pinches the top of the arm (and a wider sleeve has the lower cap an A-pose arm wants)
+    width = min(max(m.upper_arm_cm + ease_cm, m.arm_root_cm + 0.5 * ease_cm), 2.0 * 0.93 * target)
     arm_cm = m.arm_l.length() * 100.0
     length = max(8.0, length_frac * arm_cm)
     # the cuff: between the biceps and the wrist girth, by how far down the arm it ends
