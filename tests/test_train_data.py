@@ -209,3 +209,18 @@ def test_real_batches_are_a_function_of_the_step(real_dirs):
     assert ((first[0]["image"] > 0) <= (first[0]["mask"] > 0)).all()   # nothing outside the mask
     grey = next(data.real_loader(i_set, cfg, True, seed=5, stream=1))
     assert grey["image"].shape == (3, 1, 8, 8)
+
+
+@pytest.mark.parametrize("arr", [np.linspace(0, 2, 36, dtype=np.float16).reshape(3, 4, 3),
+                                 np.arange(12, dtype=np.uint8).reshape(3, 4),
+                                 np.ones(5, np.float32), np.zeros((0, 2), np.float16),
+                                 np.arange(6, dtype=">f4").reshape(2, 3),          # np.load fallback
+                                 np.asfortranarray(np.arange(6.0).reshape(2, 3))])  # np.load fallback
+def test_cache_members_decode_like_np_load(arr):
+    import io
+
+    buf = io.BytesIO()
+    np.save(buf, arr)
+    out = data.load_npy(buf.getvalue())
+    assert out.dtype == arr.dtype and out.shape == arr.shape
+    np.testing.assert_array_equal(out, arr)

@@ -92,26 +92,32 @@ def resize_short_side(arr: np.ndarray, short: int, nearest: bool = False) -> np.
     return _cv_resize(arr, size, interp)
 
 
+def _prepared(arr: np.ndarray, c: Crop) -> np.ndarray:
+    """Window and flip, then one contiguous float32 copy: cv2 and the batch stack then copy
+    contiguous memory (a flipped view costs them twice the time)."""
+    return np.ascontiguousarray(_flip(_window(arr, c), c), np.float32)
+
+
 def apply(layers: np.ndarray, crop: Crop, size: int) -> np.ndarray:
-    """Crop, resize and flip an (H, W[, C]) array; float32 out, possibly a flipped view."""
-    win = _window(layers, crop)
-    return _flip(resize(np.asarray(win, np.float32), size), crop)
+    """Crop, flip and resize an (H, W[, C]) array; contiguous float32 out."""
+    return resize(_prepared(layers, crop), size)
 
 
 def apply_labels(labels: np.ndarray, crop: Crop, size: int) -> np.ndarray:
-    return _flip(resize(_window(labels, crop), size, nearest=True), crop)
+    return resize(np.ascontiguousarray(_flip(_window(labels, crop), crop)), size, nearest=True)
 
 
 def crop_intrinsics(image: np.ndarray, albedo: np.ndarray, shading: np.ndarray, alpha: np.ndarray,
                     crop: Crop, size: int) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
-    """Crop/resize/flip the intrinsic triple + alpha (float32 out), keeping image = albedo x shading.
+    """Crop/flip/resize the intrinsic triple + alpha (float32 out), keeping image = albedo x shading.
 
     Each pass is windowed first and converted to float32 after, so a float16
     cache sample is never widened whole.
     """
-    resized = crop.side != size
-    img, alb, shd, a = (resize(np.asarray(_window(x, crop), np.float32), size)
-                        for x in (image, albedo, shading, alpha))
-    if resized:  # the renderer's rule (intrinsics.for_storage): shading = image / albedo where albedo > 0
-        np.divide(img, alb, out=shd, where=alb > 0)
-    return tuple(_flip(x, crop) for x in (img, alb, shd, a))
+    img, alb, a = (apply(x, crop, size) for x in (image, albedo, alpha))
+    if crop.side == size:
+        return img, alb, _prepared(shading, crop), a
+    # the renderer's rule (intrinsics.for_storage): shading = image / albedo where albedo > 0
+    shd = np.zeros_like(img)
+    np.divide(img, alb, out=shd, where=alb > 0)
+    return img, alb, shd, a

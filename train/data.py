@@ -24,6 +24,7 @@ import io
 import itertools
 import json
 import random
+import re
 import tarfile
 from pathlib import Path
 from typing import Iterator
@@ -98,7 +99,7 @@ def decode_arrays(raw: dict) -> dict[Pass, np.ndarray]:
             data = raw.get(f"{p.value}.{CACHE_EXT}")
             if data is None:
                 raise DataError(f"{where}: cache member {p.value}.{CACHE_EXT} missing")
-            out[p] = np.load(io.BytesIO(data), allow_pickle=False)   # float16 stays: crops widen only their window
+            out[p] = load_npy(data)   # float16 stays: crops widen only their window
     else:
         members = {f"{key}.{s}": v for s, v in raw.items() if not s.startswith("__")}
         try:
@@ -109,6 +110,25 @@ def decode_arrays(raw: dict) -> dict[Pass, np.ndarray]:
     if missing:
         raise DataError(f"{where}: lacks passes {missing}")
     return out
+
+
+_NPY_HEADER = re.compile(rb"\{'descr': '([<|][a-z]\d)', 'fortran_order': False, 'shape': \(([\d, ]*)\), \}")
+
+
+def load_npy(data: bytes) -> np.ndarray:
+    """A cache member's bytes -> a read-only array viewing them.
+
+    np.save's version-1 header is matched directly; np.load would parse it with
+    ast.literal_eval, a fifth of a cache sample's decode time at 256^2.  Any
+    other header (another writer's) goes through np.load.
+    """
+    if data[:8] == b"\x93NUMPY\x01\x00":
+        n = int.from_bytes(data[8:10], "little")
+        m = _NPY_HEADER.match(data, 10, 10 + n)
+        if m:
+            shape = tuple(int(x) for x in m.group(2).split(b",") if x.strip())
+            return np.frombuffer(data, np.dtype(m.group(1).decode()), offset=10 + n).reshape(shape)
+    return np.load(io.BytesIO(data), allow_pickle=False)
 
 
 def _hwc(a: np.ndarray) -> np.ndarray:
