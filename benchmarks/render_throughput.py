@@ -63,7 +63,18 @@ def pipeline(args, tmp: Path) -> dict:
             stages[k] = stages.get(k, 0.0) + v
         rss.append(e.get("peak_rss_mb", float("nan")))
     busy = sum(v for k, v in stages.items() if k != "drape_sim")  # drape_sim runs beside, not inside
+    # Steady state: from the first published shard to the last.  Before it the run pays its
+    # one-off start-up (Blender import, the first drape simulated with nothing to overlap it),
+    # which a 5000-image run pays once and a 48-image benchmark would spread over every image.
+    events = [json.loads(line) for line in (out / "log" / "events.jsonl").read_text().splitlines()]
+    start = next(e["t"] for e in events if e["event"] == "run_start")
+    published = [e for e in events if e["event"] == "shard_published"]
+    first_t = min(e["t"] for e in published)
+    later = sum(e["n"] for e in published if e["t"] > first_t)
+    steady_s = max(e["t"] for e in published) - first_t
+    steady = 3600 * later / steady_s if later and steady_s > 0 else float("nan")
     return {"images": n, "wall_s": wall, "per_hour": 3600 * n / wall, "stages": stages,
+            "startup_s": first_t - start, "steady_images": later, "steady_per_hour": steady,
             "cycles_fraction_of_wall": stages.get("cycles", 0.0) / wall,
             "cycles_fraction_of_worker": stages.get("cycles", 0.0) / busy if busy else 0.0,
             "peak_rss_mb": max(rss) if rss else float("nan"), "rejected": index.get("n_rejected", 0)}
@@ -223,10 +234,15 @@ def main() -> None:
     print(f"(a) pipeline : {a['images']:3d} images in {a['wall_s']:7.1f} s = {a['per_hour']:7.0f} images/hour "
           f"(rejected {a['rejected']}); Cycles {100 * a['cycles_fraction_of_wall']:.0f} % of wall, "
           f"{100 * a['cycles_fraction_of_worker']:.0f} % of worker time; peak RSS/worker {a['peak_rss_mb']:.0f} MB")
+    print(f"     steady  : {a['steady_images']:3d} images after the first shard (published "
+          f"{a['startup_s']:.0f} s after start) = {a['steady_per_hour']:7.0f} images/hour")
     print("     stages  : " + ", ".join(f"{k} {v:.1f}s" for k, v in sorted(a["stages"].items(), key=lambda kv: -kv[1])))
     print(f"(b) naive    : {b['images']:3d} images in {b['wall_s']:7.1f} s = {b['per_hour']:7.0f} images/hour")
     print(f"(c) bound    : {c['images']:3d} images in {c['wall_s']:7.1f} s = {c['per_hour']:7.0f} images/hour")
-    print(f"a/b = {a['per_hour'] / b['per_hour']:.2f}x   a/c = {a['per_hour'] / c['per_hour']:.2f}")
+    print(f"a/b = {a['per_hour'] / b['per_hour']:.2f}x   a/c = {a['per_hour'] / c['per_hour']:.2f}   "
+          f"(whole run, start-up included)")
+    print(f"a/b = {a['steady_per_hour'] / b['per_hour']:.2f}x   a/c = {a['steady_per_hour'] / c['per_hour']:.2f}   "
+          f"(steady state, after the first shard)")
 
 
 if __name__ == "__main__":

@@ -114,6 +114,7 @@ class TextureSection:
 
 @dataclass(frozen=True)
 class DrapeSection:
+    sew_frames: int = bounded(24, 3, 2000)   # sewing springs pull the panels shut (docs/garments.md)
     settle_frames: int = bounded(30, 1, 2000)
     transition_frames: int = bounded(20, 1, 2000)
     hold_frames: int = bounded(5, 0, 2000)
@@ -125,6 +126,7 @@ class DrapeSection:
     max_inside_fraction: float = bounded(0.005, 0.0, 1.0)
     max_seam_gap_m: float = bounded(0.01, 0.0, 1.0)
     max_stretch_p99: float = bounded(1.3, 1.0, 10.0)
+    retries: int = bounded(1, 0, 20)          # re-simulations with a new start jitter after failed gates
     cache_dir: Path = Path(".cache/drapes")
 
 

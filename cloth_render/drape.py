@@ -63,7 +63,7 @@ CODE_HASH = _code_hash()
 class DrapeSettings:
     """Sim settings; the lead's config DrapeSection carries the same names (extra ones default)."""
 
-    sew_frames: int = 12             # sewing springs pull the seams shut (a third of it: warm-up)
+    sew_frames: int = 24             # sewing springs pull the seams shut (a third of it: warm-up)
     settle_frames: int = 30          # welded garment, rest pose, gravity
     hold_frames: int = 5             # after the transition, target pose
     quality_steps: int = 5           # solver steps per frame
