@@ -4,7 +4,10 @@ run:
   seed: 2021
   n: 5000
   shard_size: 32
-  renders_per_drape: 8
+  # 16 textures/lights/cameras per simulated drape (313 drapes for 5000 images): a drape costs
+  # 10-30 s of cloth sim on the CPUs Cycles uses; at 16 it is < 10 % of a drape's render time
+  # (benchmarks/render_throughput.py)
+  renders_per_drape: 16
 render:
   resolution: 1024
   samples: 512
