@@ -16,6 +16,7 @@ import argparse
 import sys
 import tempfile
 import time
+from dataclasses import replace
 from pathlib import Path
 
 import torch
@@ -54,6 +55,8 @@ def main(argv=None) -> int:
     p.add_argument("--repeat-raw", type=int, default=2, help="passes over the raw shards in the timed epoch")
     p.add_argument("--repeat-cache", type=int, default=8, help="passes over the cache in the timed epoch")
     p.add_argument("--workers", type=int, nargs="+", default=[0, 1, 2])
+    p.add_argument("--batch-dtypes", nargs="+", default=["float16", "float32"],
+                   help="DataConfig.batch_dtype values timed on the cache")
     args = p.parse_args(argv)
     torch.set_num_threads(1)
     with tempfile.TemporaryDirectory() as tmp:
@@ -69,14 +72,22 @@ def main(argv=None) -> int:
         print(f"train.prepare --size {args.cache_size}: {index['n_samples']} samples in "
               f"{time.perf_counter() - t:.1f} s (2 processes)")
         cfg = DataConfig(size=args.size, batch_size=args.batch, shuffle_buffer=64)
-        measure([str(tmp / "cache")], cfg, 0, 1)   # warm the page cache
-        rows = [(w, measure(raw, cfg, w, args.repeat_raw), measure([str(tmp / "cache")], cfg, w, args.repeat_cache))
+        cache = [str(tmp / "cache")]
+        measure(cache, cfg, 0, 1)   # warm the page cache
+        rows = [(w, measure(raw, cfg, w, args.repeat_raw),
+                 [measure(cache, replace(cfg, batch_dtype=d), w, args.repeat_cache) for d in args.batch_dtypes])
                 for w in args.workers]
     print(f"\nsamples/s at {args.size}^2 crops, batch {args.batch} (cache short side {args.cache_size}); "
           f"start-up = seconds to the first batch")
-    print(f"{'workers':>8} {'raw EXR':>10} {'start-up':>9} {'main CPU':>9} {'cache':>10} {'start-up':>9} {'main CPU':>9}")
-    for w, (r, rs, rc), (c, cs, cc) in rows:
-        print(f"{w:>8} {r:>10.0f} {rs:>8.2f}s {rc:>6.2f} ms {c:>10.0f} {cs:>8.2f}s {cc:>6.2f} ms")
+    head = f"{'workers':>8} {'raw EXR':>10} {'start-up':>9} {'main CPU':>9}"
+    for d in args.batch_dtypes:
+        head += f" {'cache ' + d[5:]:>10} {'start-up':>9} {'main CPU':>9}"
+    print(head + f"   (raw EXR batches: {cfg.batch_dtype})")
+    for w, (r, rs, rc), caches in rows:
+        line = f"{w:>8} {r:>10.0f} {rs:>8.2f}s {rc:>6.2f} ms"
+        for c, cs, cc in caches:
+            line += f" {c:>10.0f} {cs:>8.2f}s {cc:>6.2f} ms"
+        print(line)
     print("main CPU = CPU time of this process per sample (with 0 workers: the whole cost of a sample)")
     return 0
 

@@ -78,7 +78,7 @@ def test_updates_touch_only_their_own_networks(runs):
     rt = cpu()
     nets = fit.build_nets(cfg, rt)
     stream = data.ShardStream(data.resolve_shards(runs / "twelve"), cfg.data)
-    batch = next(iter(data.synthetic_loader(stream, 0)))
+    batch = fit.to_device(next(iter(data.synthetic_loader(stream, 0))), rt)   # float16 batches -> float32
 
     def snap(m):
         return {k: v.detach().clone() for k, v in m.state_dict().items()}

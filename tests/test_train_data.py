@@ -32,7 +32,8 @@ def batches(run_dir, cfg, workers=0, epoch=0, skip=0, rank=0, world=1, seed=3):
     return list(data.synthetic_loader(stream, workers))
 
 
-EXACT = DataConfig(size=SIZE, batch_size=2, crop_scale=(1.0, 1.0), hflip=False, shuffle_buffer=4)
+EXACT = DataConfig(size=SIZE, batch_size=2, crop_scale=(1.0, 1.0), hflip=False, shuffle_buffer=4,
+                   batch_dtype="float32")
 
 
 def test_uncropped_batches_are_the_stored_passes(run_dir):
@@ -49,6 +50,16 @@ def test_uncropped_batches_are_the_stored_passes(run_dir):
         np.testing.assert_array_equal(b["alpha"][j, 0].numpy(), p[Pass.ALPHA])
         np.testing.assert_array_equal(b["mask"][j, 0].numpy(), (p[Pass.ALPHA] > 0.5).astype(np.float32))
         np.testing.assert_array_equal(b["seg"][j, 0].numpy(), p[Pass.SEGMENTATION])
+
+
+def test_float16_batches_are_the_float32_batches_rounded(run_dir):
+    cfg = replace(EXACT, size=24, crop_scale=(0.5, 1.0), hflip=True)
+    wide, half = batches(run_dir, cfg), batches(run_dir, replace(cfg, batch_dtype="float16"))
+    for w, h in zip(wide, half):
+        assert h["key"] == w["key"] and h["seg"].dtype == torch.uint8
+        for k in ("image", "albedo", "shading", "alpha", "mask"):
+            assert h[k].dtype == torch.float16
+            torch.testing.assert_close(h[k], w[k].half(), rtol=0, atol=0)
 
 
 def test_resize_averages_linear_values_and_keeps_the_identity(run_dir):

@@ -58,6 +58,10 @@ class DataConfig:
     crop_scale: tuple[float, float] = range_field((0.5, 1.0), 0.05, 1.0)
     hflip: bool = True
     vflip: bool = False     # off: clothing is lit from above, a vertical flip is not a plausible image
+    # Float type of the synthetic batches. float16 halves what loader workers write to shared
+    # memory and what goes to the GPU (cache samples are float16 already); train.fit widens to
+    # float32 on the device. Measured: benchmarks/loader_throughput.py, docs/training.md.
+    batch_dtype: Literal["float16", "float32"] = "float16"
     real_images: Optional[str] = None      # folder of {I_real} crops (see docs/training.md)
     real_shading: Optional[str] = None     # folder of {S_real} grey shading crops
 

@@ -148,26 +148,38 @@ def make_sample(arrays: dict[Pass, np.ndarray], rng: np.random.Generator, cfg: D
             "mask": _hwc((alpha > mask_threshold).astype(np.float32)), "seg": _hwc(seg)}
 
 
-def _stack(arrays: list[np.ndarray]) -> torch.Tensor:
-    """Stack HWC arrays (flipped views welcome) into a (B, H, W, C) tensor with one copy.
+def _stack(arrays: list[np.ndarray], dtype: np.dtype | None = None) -> torch.Tensor:
+    """Stack HWC arrays into a (B, H, W, C) tensor with one copy (casting to `dtype`).
 
     In a DataLoader worker the tensor is allocated in shared memory, as torch's
     default_collate does, so handing it to the main process copies nothing more.
-    (Fresh shared memory still costs its page faults: ~1 ms per 256^2 sample here.)
+    (Fresh shared memory still costs its page faults: ~1 ms per 256^2 float32
+    sample here, half that in float16.)  torch does the copy: its float16 cast
+    is vectorised (numpy's is ~10x slower).
     """
-    proto = torch.from_numpy(np.empty(0, arrays[0].dtype))
+    dtype = np.dtype(dtype or arrays[0].dtype)
+    proto = torch.from_numpy(np.empty(0, dtype))
     shape = (len(arrays), *arrays[0].shape)
     if get_worker_info() is not None:
         out = proto.new(proto._typed_storage()._new_shared(int(np.prod(shape)))).resize_(shape)
     else:
         out = torch.empty(shape, dtype=proto.dtype)
-    np.stack(arrays, out=out.numpy())
+    for o, a in zip(out, arrays):
+        a = np.ascontiguousarray(a)
+        o.copy_(torch.from_numpy(a if a.flags.writeable else a.copy()))   # torch wants writable memory
     return out
 
 
-def collate(samples: list[dict]) -> dict:
-    """HWC arrays -> (B, C, H, W) tensors in channels_last layout (one copy, no transpose)."""
-    out = {k: _stack([s[k] for s in samples]).permute(0, 3, 1, 2) for k in samples[0] if k != "key"}
+def collate(samples: list[dict], float_dtype: str | None = None) -> dict:
+    """HWC arrays -> (B, C, H, W) tensors in channels_last layout (one copy, no transpose).
+
+    float_dtype casts the float arrays while stacking (DataConfig.batch_dtype).
+    """
+    def cast(a: np.ndarray):
+        return float_dtype if float_dtype and a.dtype.kind == "f" else None
+
+    out = {k: _stack([s[k] for s in samples], cast(samples[0][k])).permute(0, 3, 1, 2)
+           for k in samples[0] if k != "key"}
     out["key"] = [s["key"] for s in samples]
     return out
 
@@ -227,7 +239,9 @@ class _FileCache:
         out = {"__key__": raw["__key__"], "__url__": raw["__url__"]}
         for suffix, (offset, size) in refs.items():
             f.seek(offset)
-            out[suffix] = f.read(size)
+            buf = bytearray(size)   # writable: arrays viewing it become tensors without a copy
+            f.readinto(buf)
+            out[suffix] = buf
         return out
 
 
@@ -280,7 +294,7 @@ class ShardStream(IterableDataset):
                 if lo <= pos < hi:
                     mine.append((i, raw))
                 if pos == per_step - 1:   # the step is complete: decode our share of it
-                    yield collate([self._decode(i, files.fetch(raw)) for i, raw in mine])
+                    yield collate([self._decode(i, files.fetch(raw)) for i, raw in mine], self.cfg.batch_dtype)
                     mine = []
 
     def _decode(self, i: int, raw: dict) -> dict:

@@ -75,8 +75,13 @@ def real_streams(cfg, rt: Runtime, start_step: int) -> dict:
     return out
 
 
+def _widen(t: torch.Tensor) -> torch.Tensor:
+    return t.float() if t.is_floating_point() else t
+
+
 def to_device(batch: dict, rt: Runtime) -> dict:
-    return {k: v.to(rt.device, non_blocking=True) if torch.is_tensor(v) and k != "seg" else v
+    # batches may travel as float16 (DataConfig.batch_dtype): widened on the device
+    return {k: _widen(v.to(rt.device, non_blocking=True)) if torch.is_tensor(v) and k != "seg" else v
             for k, v in batch.items()}
 
 
