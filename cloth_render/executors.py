@@ -12,7 +12,7 @@ import os
 import queue
 import time
 import traceback
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from pathlib import Path
 from typing import Callable, Iterable
 
@@ -31,6 +31,20 @@ class Outcome:
     entries: list[dict]
     failed: dict[int, str]     # shard id -> last error
     stopped: str = ""          # why the run stopped early (e.g. the disk is full)
+
+
+def thread_share(cfg: RunConfig, processes: int, cores: int | None = None) -> RunConfig:
+    """The config one of `processes` render processes sharing `cores` CPUs should use.
+
+    render.threads 0 means all cores for a lone worker: Cycles scales close to linearly and one
+    scene in memory is the cheapest (docs/throughput in the README).  Several workers on one
+    machine each get an equal share instead, so N workers x all-cores threads do not
+    oversubscribe the CPUs.  An explicit render.threads is kept.
+    """
+    if cfg.render.threads or processes <= 1:
+        return cfg
+    cores = cores or os.cpu_count() or 1
+    return replace(cfg, render=replace(cfg.render, threads=max(1, cores // processes)))
 
 
 def _quiet(log_path: Path) -> None:
@@ -79,7 +93,7 @@ def _worker_main(cfg_dict: dict, out_dir: str, slot: int, tasks, results) -> Non
 
 class LocalPool:
     def __init__(self, cfg: RunConfig, out_dir: Path, workers: int):
-        self.cfg, self.out_dir, self.n_workers = cfg, Path(out_dir), workers
+        self.cfg, self.out_dir, self.n_workers = thread_share(cfg, workers), Path(out_dir), workers
         self.ctx = mp.get_context("spawn")
         self.results = self.ctx.Queue()
         self.procs: dict[int, mp.Process] = {}
@@ -197,7 +211,12 @@ def _ray_shard(cfg_dict: dict, out_dir: str, sid: int, n: int) -> dict:
     # Ray keeps its worker processes alive between tasks: cache the Worker (and bpy) per config.
     from .worker import Worker
 
+    import ray
+
     cfg = from_dict(RunConfig, cfg_dict, "<ray task>")
+    if not cfg.render.threads:   # as many Cycles threads as CPUs Ray gave this task
+        cpus = ray.get_runtime_context().get_assigned_resources().get("CPU", 1)
+        cfg = replace(cfg, render=replace(cfg.render, threads=max(1, int(cpus))))
     key = (cfg.content_hash(), out_dir)
     if key not in _RAY_WORKER:
         _RAY_WORKER.clear()
@@ -218,7 +237,8 @@ class RayExecutor:
             else:
                 ray.init(num_cpus=workers, log_to_driver=False, include_dashboard=False)
         self.cfg, self.out_dir = cfg, Path(out_dir)
-        self.remote = ray.remote(max_retries=cfg.run.shard_retries, num_cpus=1)(_ray_shard)
+        # A task reserves render.threads CPUs (1 when 0) and renders with exactly that many.
+        self.remote = ray.remote(max_retries=cfg.run.shard_retries, num_cpus=max(1, cfg.render.threads))(_ray_shard)
 
     def run(self, shard_ids: Iterable[int], n: int, on_event: Callable[[str, dict], None]) -> Outcome:
         cfg_dict = self.cfg.to_dict()

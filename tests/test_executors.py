@@ -21,3 +21,19 @@ def test_ray_run_resumes_a_local_run_into_the_same_dataset(reference_run, tmp_pa
     same_pixels(ref, out)
     index = json.loads((out / "index.json").read_text())
     assert index["n_samples"] == 4 and index["n_shards"] == 2
+
+
+def test_local_workers_share_the_cores_and_explicit_threads_are_kept():
+    from dataclasses import replace
+
+    from cloth_render.config import RunConfig
+    from cloth_render.executors import thread_share
+
+    cfg = RunConfig()
+    assert cfg.render.threads == 0
+    assert thread_share(cfg, 1, cores=16).render.threads == 0          # a lone worker: all cores
+    assert thread_share(cfg, 4, cores=16).render.threads == 4
+    assert thread_share(cfg, 3, cores=2).render.threads == 1           # never below one
+    fixed = replace(cfg, render=replace(cfg.render, threads=6))
+    assert thread_share(fixed, 4, cores=16).render.threads == 6
+    assert thread_share(cfg, 4, cores=16).content_hash() == cfg.content_hash()   # same run identity
