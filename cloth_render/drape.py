@@ -30,7 +30,7 @@ import io
 import json
 import os
 import time
-from dataclasses import asdict, dataclass, fields
+from dataclasses import asdict, dataclass, fields, replace
 from pathlib import Path
 
 import numpy as np
@@ -43,7 +43,7 @@ from .garments.spec import OutfitSpec
 from .garments.start import resolve, welded_start
 from .garments.welding import WeldMap, flat_edge_lengths, relax_rest, weld_map
 
-DRAPE_VERSION = 2  # bump when the simulation recipe changes what a key produces
+DRAPE_VERSION = 3  # bump when the simulation recipe changes what a key produces
 
 
 def _code_hash() -> str:
@@ -340,9 +340,15 @@ def drape(outfit: OutfitSpec, body_frames: np.ndarray, body_faces: np.ndarray, s
                                           seconds=time.perf_counter() - t0), key)
     wm = weld_map(len(prep.start), prep.faces, prep.sew_pairs)
     final, gates = None, None
-    for attempt in range(1 + max(0, s.retries)):
-        sewn = best_sewn(_simulate(sew_job(prep, body_frames, body_faces, s,
+    attempts = 1 + max(0, s.retries)
+    for attempt in range(attempts):
+        # A retry sews longer as well as from a new jitter: a seam that rings on its springs
+        # settles with time (docs/garments.md), one that sliding cloth drags open does not.
+        sew_s = replace(s, sew_frames=s.sew_frames * (1 + attempt))
+        sewn = best_sewn(_simulate(sew_job(prep, body_frames, body_faces, sew_s,
                                            np.random.default_rng([int(seed), attempt]))), prep.sew_pairs)
+        if attempt + 1 < attempts and max_gap(sewn, prep.sew_pairs) > s.max_seam_gap_m:
+            continue   # not sewn: the seam gate would fail whatever the pose does, skip its simulation
         final = _last(_simulate(pose_job(prep, wm, sewn, body_frames, body_faces, s)))
         if s.cleanup_rounds > 0:
             final = clean_up(prep, wm, final, body_frames[-1], body_faces, s)

@@ -27,8 +27,8 @@ def body():
 
 
 def small(tmp_path, **kw):
-    return DrapeSettings(sew_frames=6, settle_frames=8, hold_frames=1, resolution_m=0.022, retries=0,
-                         cache_dir=str(tmp_path), **kw)
+    kw = {"sew_frames": 6, "settle_frames": 8, "hold_frames": 1, "resolution_m": 0.022, "retries": 0, **kw}
+    return DrapeSettings(cache_dir=str(tmp_path), **kw)
 
 
 def test_small_drape_passes_gates_is_deterministic_and_cached(body, tmp_path, monkeypatch):
@@ -85,3 +85,25 @@ def test_an_outfit_that_cannot_be_built_is_dropped_with_its_reason(body, tmp_pat
     r = drape(ext, frames, faces, small(tmp_path), seed=0)
     assert not r.gates.passed and r.garments == []
     assert "cannot build the outfit" in r.gates.reason and "coat-9" in r.gates.reason
+
+
+def test_an_unsewn_attempt_is_retried_with_longer_sewing_and_no_pose_simulation(body, tmp_path, monkeypatch):
+    frames, faces = body
+    jobs = []
+
+    def fake(job):   # sewing leaves the seams open the first time and closes them the second
+        jobs.append(job)
+        x = np.array(job.start, np.float64)
+        if len(job.sew_pairs):
+            if sum(1 for j in jobs if len(j.sew_pairs)) > 1:
+                x[job.sew_pairs[:, 1]] = x[job.sew_pairs[:, 0]]
+            return {k: x for k in job.record}
+        return {len(job.body_frames) - 1: x}
+
+    monkeypatch.setattr(drape_mod, "_simulate", fake)
+    s = small(tmp_path, retries=1)
+    r = drape(SKIRT, frames, faces, s, seed=0, use_cache=False)
+    kinds = ["sew" if len(j.sew_pairs) else "pose" for j in jobs]
+    assert kinds == ["sew", "sew", "pose"]                    # the open attempt skipped its pose
+    assert len(jobs[1].body_frames) == 2 * len(jobs[0].body_frames) == 2 * s.sew_frames
+    assert r.gates.attempts == 2 and r.gates.max_seam_gap_m == 0.0
