@@ -209,9 +209,9 @@ _RAY_WORKER = {}
 
 def _ray_shard(cfg_dict: dict, out_dir: str, sid: int, n: int) -> dict:
     # Ray keeps its worker processes alive between tasks: cache the Worker (and bpy) per config.
-    from .worker import Worker
-
     import ray
+
+    from .worker import Worker
 
     cfg = from_dict(RunConfig, cfg_dict, "<ray task>")
     if not cfg.render.threads:   # as many Cycles threads as CPUs Ray gave this task

@@ -116,7 +116,7 @@ _NPY_HEADER = re.compile(rb"\{'descr': '([<|][a-z]\d)', 'fortran_order': False, 
 
 
 def load_npy(data: bytes) -> np.ndarray:
-    """A cache member's bytes -> a read-only array viewing them.
+    """A cache member's bytes -> an array viewing them (writable when they are a bytearray).
 
     np.save's version-1 header is matched directly; np.load would parse it with
     ast.literal_eval, a fifth of a cache sample's decode time at 256^2.  Any
