@@ -17,7 +17,8 @@ the measurements behind every step:
      - largest gap between sewn vertex pairs when welded  <= max_seam_gap_m
      - p99 of edge length / flat length                   <= max_stretch_p99
      - finite, no vertex flung away (explosion)
-A failing drape is simulated again with a new seed (start jitter) up to `retries` times;
+A failing drape is simulated again with a new seed (start jitter) and longer sewing up to
+`retries` times;
 the result that is returned carries the last gate report and its reason.  Results (passing
 or not) are cached under cache_dir/<key[:2]>/<key>.npz, the key hashing outfit, body
 frames and faces, sim settings, seed, DRAPE_VERSION and the garment/cloth source code.
