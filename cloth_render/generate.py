@@ -74,11 +74,14 @@ def summarise(run: RunDir, n: int, entries: list[dict], failed: dict, wall: floa
         f"  wall time       : {wall:.1f} s"
         + (f"  ({rendered_now / wall * 3600:.0f} images/hour)" if rendered_now and wall > 0 else ""),
     ]
+    sim = stages.pop("drape_sim", 0.0)   # the side process's time, spent beside the worker's
     if stages:
         total = sum(stages.values())
         lines.append("  worker time by stage:")
         for k, v in stages.most_common():
             lines.append(f"      {k:<9} {v:8.1f} s  {100 * v / total:5.1f} %")
+    if sim:
+        lines.append(f"  cloth simulation: {sim:.1f} s in the side process (drape_wait: the part not overlapped)")
     for sid, why in sorted(failed.items()):
         lines.append(f"  shard {sid} FAILED: {why}")
     return "\n".join(lines)

@@ -25,6 +25,7 @@ SEG_COLOURS = np.array([[0, 0, 0], [230, 180, 150], [31, 119, 180], [255, 127, 1
 ASSET_LICENCES = {
     "bodies": "Anny (MakeHuman data, CC0 1.0; Anny code Apache-2.0)",
     "garments": "parametric flats of this project (Apache-2.0)",
+    "skin tones": "Monk Skin Tone scale (Ellis Monk / Google, CC-BY 4.0: credit it when you publish)",
 }
 
 
@@ -157,6 +158,8 @@ def dataset_card(root: Path, out: Path) -> Path:
     shard_secs = Counter()
     for e in index["shards"].values():
         shard_secs.update(e.get("seconds", {}))
+    sim = shard_secs.pop("drape_sim", 0.0)   # runs in the worker's side process, not inside its time
+    worker = shard_secs
     n = index.get("n_samples", 0)
     rel = out.relative_to(root) if out.is_relative_to(root) else out
     lines = [
@@ -166,8 +169,9 @@ def dataset_card(root: Path, out: Path) -> Path:
         f"{', '.join(str(k) for k in st['spp'])}",
         f"- disk size: {size / 2 ** 20:.1f} MiB ({size / max(n, 1) / 2 ** 10:.0f} KiB per sample)",
         f"- render cost: Cycles {secs.mean() if secs.size else float('nan'):.2f} s per image (mean); "
-        f"worker time per image: {sum(shard_secs.values()) / max(n, 1):.2f} s "
-        f"({', '.join(f'{k} {v / max(n, 1):.2f}' for k, v in shard_secs.most_common())})",
+        f"worker time per image: {sum(worker.values()) / max(n, 1):.2f} s "
+        f"({', '.join(f'{k} {v / max(n, 1):.2f}' for k, v in worker.most_common())}); "
+        f"cloth simulation beside it: {sim / max(n, 1):.2f} s per image",
         f"- garment types: {len(st['garment_type'])}; textures used: {len(st['texture'])} "
         f"from {len(families)} families; poses: {len(st['pose'])}",
         "- software: " + ", ".join(f"{k} {v}" for k, v in sorted(st["versions"].items())), "",

@@ -22,6 +22,7 @@ def test_sheet_and_card_from_data(tmp_path):
     assert sheet.height == 4 * 162 and sheet.width == 4 * 160
     card = (tmp_path / "d/README.md").read_text()
     assert "samples: **6** in 2 shards" in card and "32²" in card
+    assert "Monk Skin Tone" in card and "CC-BY 4.0" in card and "cloth simulation beside it" in card
     for name in ("garment_types.png", "texture_families.png", "poses.png", "light_counts.png"):
         assert (tmp_path / "d/preview" / name).stat().st_size > 1000
         assert f"preview/{name}" in card
