@@ -92,3 +92,19 @@ def test_missing_asset_file_is_one_clear_error_and_writes_nothing(tmp_path):
     assert r.returncode == 2
     assert "no_such_poses.yaml" in r.stderr and len(r.stderr.strip().splitlines()) == 1
     assert not (tmp_path / "out").exists()
+
+
+def test_a_top_over_a_bottom_renders_both_layers(tmp_path):
+    # sleeved top + bottom: the welded two-layer drape with self-collision, through the gates
+    r = generate(tmp_path / "outfit", 2, "--set", "garments.types=[shorts,tshirt]", cache=tmp_path / "cache")
+    assert r.returncode == 0, r.stdout + r.stderr
+    data = dataset(tmp_path / "outfit")
+    assert len(data) == 2
+    for key, members in data.items():
+        s = shards.decode_sample(key, members)
+        garments = s.meta["spec"]["drape"]["outfit"]["garments"]
+        assert [g["garment_type"] for g in garments] == ["shorts", "tshirt"]
+        p = s.passes
+        assert {1, 2, 3} <= set(np.unique(p[Pass.SEGMENTATION]))      # skin, shorts, t-shirt
+        rep = intrinsics.check(p[Pass.IMAGE], p[Pass.ALBEDO], p[Pass.SHADING], p[Pass.ALPHA])
+        assert rep.ok, rep.reason()
