@@ -92,7 +92,7 @@ def test_annotation_json_loads_with_the_metric_loader(built):
 
 
 def test_folders_read_with_the_trainers_folder_set(built):
-    from train.data import FolderSet, textured_subset
+    from train.real_sets import FolderSet, textured_subset
     out, _ = built
     shading, images = FolderSet(out / "S_real"), FolderSet(out / "I_real")
     assert shading.linear and not images.linear

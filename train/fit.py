@@ -28,7 +28,7 @@ from tqdm import tqdm
 from cloth_render import shards
 from cloth_render.configio import ConfigError
 
-from . import checkpoint, data, imageio, model, steps
+from . import checkpoint, data, imageio, model, real_sets, steps
 from . import config as config_mod
 from .runtime import Runtime, all_mean, barrier, setup, teardown
 
@@ -60,17 +60,17 @@ def real_streams(cfg, rt: Runtime, start_step: int) -> dict:
     """Endless batch iterators of I_real, S_real and textured I_real crops, as configured."""
     out = {}
     dc = cfg.data
-    real = data.FolderSet(dc.real_images) if dc.real_images else None
-    shading = data.FolderSet(dc.real_shading) if dc.real_shading else None
+    real = real_sets.FolderSet(dc.real_images) if dc.real_images else None
+    shading = real_sets.FolderSet(dc.real_shading) if dc.real_shading else None
     seed = cfg.run.seed
     if real is not None:
-        out["real"] = data.real_loader(real, dc, False, seed, REAL_STREAMS["real"], rt.rank, start_step)
+        out["real"] = real_sets.real_loader(real, dc, False, seed, REAL_STREAMS["real"], rt.rank, start_step)
     if cfg.adversarial:
         if shading is not None and cfg.loss.ad_positives == "real_shading":
-            out["real_shading"] = data.real_loader(shading, dc, True, seed, REAL_STREAMS["real_shading"],
+            out["real_shading"] = real_sets.real_loader(shading, dc, True, seed, REAL_STREAMS["real_shading"],
                                                    rt.rank, start_step)
         if real is not None:
-            out["textured"] = data.real_loader(data.textured_subset(real, shading), dc, False, seed,
+            out["textured"] = real_sets.real_loader(real_sets.textured_subset(real, shading), dc, False, seed,
                                                REAL_STREAMS["textured"], rt.rank, start_step)
     return out
 

@@ -2,7 +2,7 @@
 
 Output layout (docs/realdata.md):
     OUT/I_real/<id>.png, <id>.mask.png     8-bit sRGB crop, zero outside the mask; mask 0/255
-    OUT/I_real/manifest.json               {"colour_space": "srgb", "items": [...]} (train.data.FolderSet)
+    OUT/I_real/manifest.json               {"colour_space": "srgb", "items": [...]} (train.real_sets.FolderSet)
     OUT/S_real/<id>.png, <id>.mask.png     16-bit linear grey (Rec. 709 Y) of single-colour items
     OUT/S_real/manifest.json               {"colour_space": "linear", "items": [...]}
     OUT/annotated/<photo>.<ext> + .json    the photo and its auto-parsing annotation
