@@ -14,3 +14,13 @@ def reference_run(tmp_path_factory):
     r = generate(base / "out", 4, cache=base / "cache")
     assert r.returncode == 0, r.stdout + r.stderr
     return base / "out", base / "cache"
+
+
+@pytest.fixture(scope="session")
+def smoke_setup():
+    """The smoke pipeline's config and its loaded libraries (pure data, no Blender)."""
+    from cloth_render import config
+    from cloth_render.spec import Libraries
+
+    cfg = config.load(config.PROJECT_ROOT / "pipelines/smoke.yaml")
+    return cfg, Libraries.load(cfg)

@@ -3,9 +3,9 @@ from dataclasses import dataclass
 import numpy as np
 import pytest
 
-from cloth_render import compose, config
+from cloth_render import compose
 from cloth_render.passes import SEG_FIRST_GARMENT, SEG_SKIN
-from cloth_render.spec import Libraries, draw_drape, draw_variant
+from cloth_render.spec import draw_drape, draw_variant
 
 
 @dataclass
@@ -22,14 +22,8 @@ def box(lo, hi, groups=1):
     return v, f, np.zeros((len(f), 3, 2), np.float32), (np.arange(len(f)) % groups).astype(np.int32)
 
 
-@pytest.fixture(scope="module")
-def setup():
-    cfg = config.load(config.PROJECT_ROOT / "pipelines/smoke.yaml")
-    return cfg, Libraries.load(cfg)
-
-
-def test_scene_labels_materials_and_framing(setup):
-    cfg, libs = setup
+def test_scene_labels_materials_and_framing(smoke_setup):
+    cfg, libs = smoke_setup
     drape = draw_drape(cfg, libs, 0)
     n = len(drape.outfit.garments)
     bv, bf, buv, _ = box((-0.2, -0.1, 0.0), (0.2, 0.1, 1.7))
@@ -49,8 +43,8 @@ def test_scene_labels_materials_and_framing(setup):
     assert np.linalg.norm(eye - centre) > realised["subject_radius"]
 
 
-def test_too_few_texture_choices_is_an_error(setup):
-    cfg, libs = setup
+def test_too_few_texture_choices_is_an_error(smoke_setup):
+    cfg, libs = smoke_setup
     drape = draw_drape(cfg, libs, 0)
     n = len(drape.outfit.garments)
     bv, bf, buv, _ = box((-0.2, -0.1, 0.0), (0.2, 0.1, 1.7))

@@ -1,19 +1,12 @@
 import json
 
-import pytest
 
 from cloth_render import config
-from cloth_render.spec import Libraries, SampleSpec, draw_sample, group_of
+from cloth_render.spec import SampleSpec, draw_sample, group_of
 
 
-@pytest.fixture(scope="module")
-def setup():
-    cfg = config.load(config.PROJECT_ROOT / "pipelines/smoke.yaml")
-    return cfg, Libraries.load(cfg)
-
-
-def test_same_seed_and_index_give_the_same_spec(setup):
-    cfg, libs = setup
+def test_same_seed_and_index_give_the_same_spec(smoke_setup):
+    cfg, libs = smoke_setup
     a = draw_sample(cfg, libs, cfg.content_hash(), 5, _groups(cfg, libs, 5))
     b = draw_sample(cfg, libs, cfg.content_hash(), 5, _groups(cfg, libs, 5))
     assert a.to_dict() == b.to_dict()
@@ -26,8 +19,8 @@ def _groups(cfg, libs, index):
     return tuple(1 for _ in draw_drape(cfg, libs, group_of(cfg, index)).outfit.garments)
 
 
-def test_indices_of_one_group_share_the_drape_and_differ_in_the_variant(setup):
-    cfg, libs = setup
+def test_indices_of_one_group_share_the_drape_and_differ_in_the_variant(smoke_setup):
+    cfg, libs = smoke_setup
     r = cfg.run.renders_per_drape
     a = draw_sample(cfg, libs, "run", 0, _groups(cfg, libs, 0))
     b = draw_sample(cfg, libs, "run", r - 1, _groups(cfg, libs, r - 1))
@@ -37,24 +30,24 @@ def test_indices_of_one_group_share_the_drape_and_differ_in_the_variant(setup):
     assert a.key != b.key and a.key.startswith("run-")
 
 
-def test_another_run_seed_changes_everything(setup):
-    cfg, libs = setup
+def test_another_run_seed_changes_everything(smoke_setup):
+    cfg, libs = smoke_setup
     other = config.load(config.PROJECT_ROOT / "pipelines/smoke.yaml", {"run.seed": cfg.run.seed + 1})
     a = draw_sample(cfg, libs, "r", 3, _groups(cfg, libs, 3))
     b = draw_sample(other, libs, "r", 3, _groups(other, libs, 3))
     assert a.drape.body != b.drape.body and a.variant.lighting != b.variant.lighting
 
 
-def test_a_retry_attempt_redraws_only_its_part(setup):
-    cfg, libs = setup
+def test_a_retry_attempt_redraws_only_its_part(smoke_setup):
+    cfg, libs = smoke_setup
     g = _groups(cfg, libs, 2)
     base = draw_sample(cfg, libs, "r", 2, g)
     again = draw_sample(cfg, libs, "r", 2, g, variant_attempt=1)
     assert again.drape == base.drape and again.variant != base.variant and again.variant.attempt == 1
 
 
-def test_textures_follow_the_single_colour_fraction(setup):
-    cfg, libs = setup
+def test_textures_follow_the_single_colour_fraction(smoke_setup):
+    cfg, libs = smoke_setup
     solid = config.load(config.PROJECT_ROOT / "pipelines/smoke.yaml", {"textures.single_colour_fraction": 1.0})
     s = draw_sample(solid, libs, "r", 0, _groups(solid, libs, 0))
     for garment in s.variant.textures:
