@@ -14,6 +14,7 @@ import time
 import traceback
 from dataclasses import dataclass, replace
 from pathlib import Path
+from multiprocessing.connection import Connection, wait
 from typing import Callable, Iterable
 
 from .config import RunConfig
@@ -55,6 +56,7 @@ def _quiet(log_path: Path) -> None:
 
 
 def _worker_main(cfg_dict: dict, out_dir: str, slot: int, tasks, results) -> None:
+    # `results` is this worker's own pipe to the coordinator (see LocalPool._spawn).
     # Runs in a fresh (spawned) process: bpy is imported here once and kept.
     log = Path(out_dir) / "log" / f"worker-{slot}.log"
     _quiet(log)
@@ -63,7 +65,7 @@ def _worker_main(cfg_dict: dict, out_dir: str, slot: int, tasks, results) -> Non
 
     w = Worker(cfg, Path(out_dir), str(log))
     parent = os.getppid()
-    results.put(("ready", slot, mp.current_process().pid))
+    results.send(("ready", slot, mp.current_process().pid))
     try:
         while True:
             try:
@@ -78,14 +80,14 @@ def _worker_main(cfg_dict: dict, out_dir: str, slot: int, tasks, results) -> Non
             if task is None:
                 return
             sid, n, hint = task
-            results.put(("start", slot, sid))
+            results.send(("start", slot, sid))
             try:
-                entry = w.run_shard(sid, n, on_sample=lambda: results.put(("sample", slot, sid)), next_shard=hint)
-                results.put(("done", slot, sid, entry))
+                entry = w.run_shard(sid, n, on_sample=lambda: results.send(("sample", slot, sid)), next_shard=hint)
+                results.send(("done", slot, sid, entry))
             except Exception:
-                results.put(("error", slot, sid, traceback.format_exc(limit=8)))
+                results.send(("error", slot, sid, traceback.format_exc(limit=8)))
             if cfg.run.recycle_after and w.samples_done >= cfg.run.recycle_after:
-                results.put(("recycle", slot, mp.current_process().pid))
+                results.send(("recycle", slot, mp.current_process().pid))
                 return
     finally:
         w.close()
@@ -95,17 +97,40 @@ class LocalPool:
     def __init__(self, cfg: RunConfig, out_dir: Path, workers: int):
         self.cfg, self.out_dir, self.n_workers = thread_share(cfg, workers), Path(out_dir), workers
         self.ctx = mp.get_context("spawn")
-        self.results = self.ctx.Queue()
         self.procs: dict[int, mp.Process] = {}
         self.tasks: dict[int, object] = {}
+        self.inbox: dict[int, Connection] = {}     # slot -> read end of that worker's result pipe
 
     def _spawn(self, slot: int) -> None:
         self.tasks[slot] = self.ctx.Queue()
+        # One pipe per worker, not one shared queue: a worker killed while writing (kill -9,
+        # the OOM killer, a crash) would die holding a shared queue's write lock and leave
+        # every other worker blocked on it for ever.
+        self._drop_inbox(slot)
+        reader, writer = self.ctx.Pipe(duplex=False)
         # Not a daemon: a worker owns a drape-prefetch process of its own.
         p = self.ctx.Process(target=_worker_main, name=f"cloth-worker-{slot}", daemon=False,
-                             args=(self.cfg.to_dict(), str(self.out_dir), slot, self.tasks[slot], self.results))
+                             args=(self.cfg.to_dict(), str(self.out_dir), slot, self.tasks[slot], writer))
         p.start()
+        writer.close()      # the worker holds the only write end: its death reads as EOF
         self.procs[slot] = p
+        self.inbox[slot] = reader
+
+    def _drop_inbox(self, slot: int) -> None:
+        old = self.inbox.pop(slot, None)
+        if old is not None:
+            old.close()
+
+    def _receive(self, timeout: float) -> list[tuple]:
+        """Messages from every worker that has one, waiting up to `timeout` for the first."""
+        msgs = []
+        for reader in wait(list(self.inbox.values()), timeout=timeout):
+            slot = next(k for k, v in self.inbox.items() if v is reader)
+            try:
+                msgs.append(reader.recv())
+            except (EOFError, OSError):   # the worker is gone; run() sees it dead and respawns
+                self._drop_inbox(slot)
+        return msgs
 
     def run(self, shard_ids: Iterable[int], n: int, on_event: Callable[[str, dict], None]) -> Outcome:
         pending = list(shard_ids)
@@ -142,11 +167,7 @@ class LocalPool:
                     busy[slot] = (sid, time.monotonic())
                     # The likely next shard for this worker: its first drape simulates meanwhile.
                     self.tasks[slot].put((sid, n, pending[0] if pending else None))
-                try:
-                    msg = self.results.get(timeout=0.5)
-                except queue.Empty:
-                    msg = None
-                if msg is not None:
+                for msg in self._receive(timeout=0.5):
                     kind, slot = msg[0], msg[1]
                     if kind == "ready":
                         idle.append(slot)
@@ -201,6 +222,8 @@ class LocalPool:
             if p.is_alive():
                 p.kill()
         self.procs.clear()
+        for slot in list(self.inbox):
+            self._drop_inbox(slot)
 
 
 # --------------------------------------------------------------------------- Ray
