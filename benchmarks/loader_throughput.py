@@ -23,8 +23,10 @@ import torch
 
 sys.path.insert(0, str(Path(__file__).resolve().parent.parent))
 
-from train import data, prepare, synthetic  # noqa: E402
+from train import prepare  # noqa: E402
 from train.config import DataConfig  # noqa: E402
+from train.data import loader as data
+from train.data import synthetic
 
 
 def measure(specs: list[str], cfg: DataConfig, workers: int, repeat: int) -> tuple[float, float, float]:

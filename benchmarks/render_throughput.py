@@ -39,7 +39,7 @@ def overrides(args, cache: Path) -> list[str]:
 
 def load_cfg(args, cache: Path):
     from cloth_render import config
-    from cloth_render.generate import overrides_from, parse_args
+    from cloth_render.pipeline.generate import overrides_from, parse_args
 
     ns = parse_args(["--config", str(args.config), "--n", str(args.n), *overrides(args, cache)])
     return config.load(ns.config, overrides_from(ns))
@@ -82,11 +82,12 @@ def pipeline(args, tmp: Path) -> dict:
 
 def naive_one(args, index: int, cache: Path) -> None:
     """One image the naive way (runs in its own fresh process)."""
-    from cloth_render import compose, intrinsics
     from cloth_render.blender.scene import BlenderScene
-    from cloth_render.drape_jobs import simulate_group
-    from cloth_render.passes import Pass
-    from cloth_render.spec import Libraries, draw_variant, group_of
+    from cloth_render.dataset import intrinsics
+    from cloth_render.dataset.passes import Pass
+    from cloth_render.pipeline.drape_jobs import simulate_group
+    from cloth_render.sample import compose
+    from cloth_render.sample.spec import Libraries, draw_variant, group_of
 
     cfg = load_cfg(args, cache)
     libs = Libraries.load(cfg)
@@ -105,7 +106,7 @@ def naive_one(args, index: int, cache: Path) -> None:
     bs.apply(var)
     p = bs.render().passes
     img, alb, shd = intrinsics.for_storage(p[Pass.IMAGE], p[Pass.ALBEDO], p[Pass.SHADING], cfg.render.precision)
-    from cloth_render import shards
+    from cloth_render.dataset import shards
 
     members = shards.encode_sample(shards.Sample(f"naive-{index:07d}", dict(p, **{Pass.IMAGE: img,
                                    Pass.ALBEDO: alb, Pass.SHADING: shd}), {}))
@@ -128,13 +129,13 @@ def naive(args, tmp: Path) -> dict:
 
 def bound(args, tmp: Path) -> dict:
     """Cycles alone: the pipeline's first drape, built once, its variants rendered in a loop."""
-    from cloth_render import compose
     from cloth_render.avatars.model import get_model
     from cloth_render.blender.render import render_discard
     from cloth_render.blender.scene import BlenderScene
-    from cloth_render.drape_jobs import simulate_group
-    from cloth_render.passes import Pass
-    from cloth_render.spec import Libraries, draw_variant
+    from cloth_render.dataset.passes import Pass
+    from cloth_render.pipeline.drape_jobs import simulate_group
+    from cloth_render.sample import compose
+    from cloth_render.sample.spec import Libraries, draw_variant
 
     cfg = load_cfg(args, tmp / "cache-a")       # warm: (a) simulated these drapes already
     libs = Libraries.load(cfg)
@@ -161,10 +162,10 @@ def memory(args, tmp: Path) -> None:
     renders and tears down its own Blender scene, which is what must not leak."""
     import dataclasses
 
-    from cloth_render import worker as worker_mod
-    from cloth_render.drape_jobs import simulate_group
-    from cloth_render.run_dir import RunDir
-    from cloth_render.worker import Worker, current_rss_mb
+    from cloth_render.pipeline import worker as worker_mod
+    from cloth_render.pipeline.drape_jobs import simulate_group
+    from cloth_render.pipeline.run_dir import RunDir
+    from cloth_render.pipeline.worker import Worker, current_rss_mb
 
     cfg = load_cfg(args, tmp / "cache-m")
     cfg = dataclasses.replace(cfg, run=dataclasses.replace(cfg.run, overlap_sim=False))
@@ -179,10 +180,10 @@ def memory(args, tmp: Path) -> None:
         return dataclasses.replace(first["out"], group=group)
 
     worker_mod.simulate_group = one_drape
-    from cloth_render.executors import _quiet
+    from cloth_render.pipeline.procs import quiet
 
     out = os.fdopen(os.dup(1), "w")   # Blender prints a line per frame: send that to a log instead
-    _quiet(tmp / "blender.log")
+    quiet(tmp / "blender.log")
     done, t0 = 0, time.perf_counter()
     print("samples  rss_mb  seconds", file=out, flush=True)
     trace = []

@@ -3,7 +3,7 @@
     python benchmarks/train_step.py                       # clothinnet config, 256^2, batch 8
     python benchmarks/train_step.py --config unet-clo --modes fp32 bf16-cl bf16 cl
 
-Runs `train.steps.train_step` on random tensors shaped like a real batch
+Runs `train.model.steps.train_step` on random tensors shaped like a real batch
 (synthetic batch, plus I_real / S_real / textured batches when the config is
 adversarial with real positives), so it times the model and the losses, not
 the loader. The first step of each mode is a warm-up and is not timed.
@@ -22,7 +22,9 @@ import torch
 
 sys.path.insert(0, str(Path(__file__).resolve().parent.parent))
 
-from train import config, model, steps  # noqa: E402
+from train import config
+from train.model import networks as model  # noqa: E402
+from train.model import steps
 
 
 def batch(b: int, size: int, channels: int = 3) -> dict:

@@ -7,11 +7,18 @@ import hashlib
 import json
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import Literal
+from typing import Literal, Optional
 
-from .configio import (ConfigError, bounded, from_dict, load_yaml, range_field, set_by_path,
-                       to_dict)
-from .passes import DEFAULT_PASSES, Pass
+from cloth_render.configio import (
+    ConfigError,
+    apply_overrides,
+    bounded,
+    from_dict,
+    load_yaml,
+    range_field,
+    to_dict,
+)
+from cloth_render.dataset.passes import DEFAULT_PASSES, Pass
 
 PROJECT_ROOT = Path(__file__).resolve().parent.parent
 DEFAULT_CONFIG = PROJECT_ROOT / "pipelines" / "clointrinsics.yaml"
@@ -114,20 +121,39 @@ class TextureSection:
 
 @dataclass(frozen=True)
 class DrapeSection:
-    sew_frames: int = bounded(24, 3, 2000)   # sewing springs pull the panels shut (docs/garments.md)
-    settle_frames: int = bounded(30, 1, 2000)
-    transition_frames: int = bounded(20, 1, 2000)
-    hold_frames: int = bounded(5, 0, 2000)
-    quality_steps: int = bounded(5, 1, 100)
-    collision_quality: int = bounded(5, 1, 20)
-    self_collision: bool = True
-    # Target edge length of the cloth triangulation, metres.
-    resolution_m: float = bounded(0.025, 0.002, 0.5)
+    """Cloth simulation and its gates: the one definition (cloth_render/garments/drape.py reads it)."""
+
+    sew_frames: int = bounded(24, 3, 2000)        # sewing springs pull the seams shut (a third: warm-up)
+    settle_frames: int = bounded(30, 1, 2000)     # welded garment, rest pose, gravity
+    transition_frames: int = bounded(20, 1, 2000)  # rest pose -> target pose (the body's frames)
+    hold_frames: int = bounded(5, 0, 2000)        # after the transition, target pose
+    quality_steps: int = bounded(5, 1, 100)       # solver steps per frame
+    collision_quality: int = bounded(5, 1, 20)    # 5 keeps skin from poking through during pose changes
+    self_collision: bool = True                   # used when the outfit has more than one garment
+    resolution_m: float = bounded(0.025, 0.002, 0.5)  # target edge length of the cloth triangles
+    clearance_m: float = bounded(0.02, 0.0, 0.5)  # start distance from the skin (innermost layer)
+    layer_gap_m: float = bounded(0.012, 0.0, 0.5)  # extra start distance per layer
+    collision_distance_m: float = bounded(0.005, 0.0, 0.1)
+    self_distance_m: float = bounded(0.004, 0.0, 0.1)
+    sewing_force_max: float = bounded(0.0, 0.0)   # 0 = Blender's uncapped sewing force
+    body_thickness_m: float = bounded(0.003, 0.0, 0.1)  # body's outer collision thickness
+    sew_inset_m: float = bounded(0.012, 0.0, 0.1)  # sewing happens on the rest body shrunk by this much
+    sew_gravity: float = bounded(0.3, 0.0, 1.0)   # share of gravity while sewing: settles onto shoulders/hips
+    rest_relax_iterations: int = bounded(60, 0, 10000)  # welded rest shape relaxed towards flat lengths
+    start_relax_rounds: int = bounded(8, 0, 1000)  # welded start: push out of the body + relax, rounds
+    cleanup_rounds: int = bounded(8, 0, 1000)     # after the pose: shorten long edges + push out of skin
+    jitter_m: float = bounded(0.002, 0.0, 0.1)    # seed-driven start perturbation (the retry changes it)
+    retries: int = bounded(1, 0, 20)              # re-simulations with a new start jitter after failed gates
     max_inside_fraction: float = bounded(0.005, 0.0, 1.0)
     max_seam_gap_m: float = bounded(0.01, 0.0, 1.0)
     max_stretch_p99: float = bounded(1.3, 1.0, 10.0)
-    retries: int = bounded(1, 0, 20)          # re-simulations with a new start jitter after failed gates
-    cache_dir: Path = Path(".cache/drapes")
+    # Drape cache (shared across runs; relative = the project root). None: no cache.
+    cache_dir: Optional[Path] = Path(".cache/drapes")
+
+    @property
+    def skin_offset_m(self) -> float:
+        """How far off the skin the simulated cloth rests (Blender keeps 8/9 of it)."""
+        return self.collision_distance_m + self.body_thickness_m
 
 
 @dataclass(frozen=True)
@@ -158,24 +184,13 @@ class RunConfig:
         return path if path.is_absolute() else PROJECT_ROOT / path
 
 
-def parse_override(text: str) -> tuple[str, object]:
-    if "=" not in text:
-        raise ConfigError("<command line>", text, "override must look like section.key=value")
-    key, raw = text.split("=", 1)
-    import yaml
-
-    return key.strip(), yaml.safe_load(raw)
-
-
-def load(path: str | Path | None = None, overrides: dict | None = None) -> RunConfig:
-    """Load a pipeline YAML, apply dotted overrides {"render.samples": 4}, validate."""
+def load(path: str | Path | None = None, overrides: dict | list[str] | None = None) -> RunConfig:
+    """Load a pipeline YAML, apply overrides ({"render.samples": 4} or ["render.samples=4"]), validate."""
     path = Path(path) if path else DEFAULT_CONFIG
     data = load_yaml(path) or {}
     if not isinstance(data, dict):
         raise ConfigError(path, "", "top level must be a mapping of sections")
     data = copy.deepcopy(data)
-    source = str(path)
-    for key, value in (overrides or {}).items():
-        set_by_path(data, key, value)
-        source = f"{path} (with command-line overrides)"
+    applied = apply_overrides(data, overrides or {})
+    source = f"{path} (with command-line overrides)" if applied else str(path)
     return from_dict(RunConfig, data, source)

@@ -19,30 +19,49 @@ import yaml
 
 
 class ConfigError(ValueError):
-    """A config or manifest problem, always phrased `<file>: <key>: <what to fix>`."""
+    """A config or manifest problem, always phrased `<file>: <key>: <what to fix>`.
 
-    def __init__(self, source: str | Path, key: str, message: str):
+    `ConfigError(source, key, message)`; `ConfigError(text)` takes a message that already names
+    its file and key (manifest readers that build the location themselves)."""
+
+    def __init__(self, source: str | Path, key: str = "", message: str | None = None):
+        if message is None:
+            self.source, self.key = "", key
+            super().__init__(str(source))
+            return
         self.source, self.key = str(source), key
         where = f"{source}: {key}: " if key else f"{source}: "
         super().__init__(where + message)
 
 
-def load_yaml(path: str | Path) -> Any:
-    """Safe-load a YAML file; syntax errors name the file and line."""
+class ManifestError(ConfigError):
+    """A manifest (bodies, poses, garments, fabrics, textures) entry that cannot be used."""
+
+
+def load_yaml(path: str | Path, error: type[ConfigError] = ConfigError) -> Any:
+    """Safe-load a YAML file (the project's one YAML reader); syntax errors name the file and line."""
     path = Path(path)
     try:
         text = path.read_text()
     except FileNotFoundError:
-        raise ConfigError(path, "", "file not found") from None
+        raise error(path, "", "file not found") from None
     except OSError as exc:
-        raise ConfigError(path, "", f"cannot read ({exc.strerror})") from None
+        raise error(path, "", f"cannot read ({exc.strerror})") from None
     try:
         return yaml.safe_load(text)
     except yaml.YAMLError as exc:
         mark = getattr(exc, "problem_mark", None)
         where = f"line {mark.line + 1}, column {mark.column + 1}: " if mark else ""
         problem = getattr(exc, "problem", None) or str(exc)
-        raise ConfigError(path, "", f"malformed YAML: {where}{problem}") from None
+        raise error(path, "", f"malformed YAML: {where}{problem}") from None
+
+
+def load_mapping(path: str | Path, what: str = "file", error: type[ConfigError] = ManifestError) -> dict:
+    """A YAML file whose top level must be a mapping (manifests), or ONE error naming the file."""
+    data = load_yaml(path, error)
+    if not isinstance(data, dict):
+        raise error(path, "", f"the {what} must be a YAML mapping, got {type(data).__name__}")
+    return data
 
 
 def _type_name(tp) -> str:
@@ -175,6 +194,29 @@ def to_dict(obj) -> Any:
     if hasattr(obj, "item") and callable(obj.item):  # numpy scalars
         return obj.item()
     return obj
+
+
+def apply_overrides(data: dict, overrides: "typing.Iterable[str] | dict") -> bool:
+    """Apply command-line `section.key=value` items (value parsed as YAML) to a config mapping in
+    place; a dict {"section.key": value} is applied as is. True if anything was applied."""
+    items = overrides.items() if isinstance(overrides, dict) else (parse_override(o) for o in overrides)
+    applied = False
+    for dotted, value in items:
+        set_by_path(data, dotted, value)
+        applied = True
+    return applied
+
+
+def parse_override(text: str) -> tuple[str, Any]:
+    """`section.key=value` -> ("section.key", YAML-parsed value), or one ConfigError saying what to fix."""
+    dotted, sep, raw = text.partition("=")
+    dotted = dotted.strip()
+    if not sep or not dotted:
+        raise ConfigError("<command line>", text, "override must look like section.key=value")
+    try:
+        return dotted, yaml.safe_load(raw)
+    except yaml.YAMLError:
+        raise ConfigError("<command line>", dotted, f"cannot parse value {raw!r}") from None
 
 
 def set_by_path(data: dict, dotted: str, value: Any) -> None:

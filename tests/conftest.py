@@ -8,7 +8,7 @@ def reference_run(tmp_path_factory):
     Later runs that share the cache only render, so fault and resume tests stay quick.
     """
     pytest.importorskip("bpy")
-    from generate_helpers import generate
+    from tests.helpers.generate_helpers import generate
 
     base = tmp_path_factory.mktemp("reference")
     r = generate(base / "out", 4, cache=base / "cache")
@@ -20,7 +20,7 @@ def reference_run(tmp_path_factory):
 def smoke_setup():
     """The smoke pipeline's config and its loaded libraries (pure data, no Blender)."""
     from cloth_render import config
-    from cloth_render.spec import Libraries
+    from cloth_render.sample.spec import Libraries
 
     cfg = config.load(config.PROJECT_ROOT / "pipelines/smoke.yaml")
     return cfg, Libraries.load(cfg)

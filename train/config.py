@@ -13,8 +13,6 @@ from dataclasses import dataclass, field, replace
 from pathlib import Path
 from typing import Literal, Optional, Union
 
-import yaml
-
 from cloth_render import configio
 from cloth_render.configio import ConfigError, bounded, range_field
 
@@ -78,7 +76,7 @@ class OptimConfig:
 
 
 @dataclass(frozen=True)
-class RunConfig:
+class LoopConfig:
     seed: int = 0
     log_every: int = bounded(20, 1)
     image_every: int = bounded(500, 1)
@@ -93,7 +91,7 @@ class TrainConfig:
     loss: LossConfig = field(default_factory=LossConfig)
     data: DataConfig = field(default_factory=DataConfig)
     optim: OptimConfig = field(default_factory=OptimConfig)
-    run: RunConfig = field(default_factory=RunConfig)
+    run: LoopConfig = field(default_factory=LoopConfig)
 
     @property
     def adversarial(self) -> bool:
@@ -114,15 +112,7 @@ def load(path: str | Path, overrides: list[str] = ()) -> TrainConfig:
     data = configio.load_yaml(path) or {}
     if not isinstance(data, dict):
         raise ConfigError(path, "", "expected a mapping at the top level")
-    for item in overrides:
-        dotted, sep, raw = item.partition("=")
-        if not sep or not dotted:
-            raise ConfigError("<command line>", item, "expected --set section.key=value")
-        try:
-            value = yaml.safe_load(raw)
-        except yaml.YAMLError:
-            raise ConfigError("<command line>", dotted, f"cannot parse value {raw!r}") from None
-        configio.set_by_path(data, dotted, value)
+    configio.apply_overrides(data, overrides)
     source = f"{path}{' (with --set overrides)' if overrides else ''}"
     return configio.from_dict(TrainConfig, data, source)
 

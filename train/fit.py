@@ -25,12 +25,14 @@ import torch
 import yaml
 from tqdm import tqdm
 
-from cloth_render import shards
 from cloth_render.configio import ConfigError
-
-from . import checkpoint, data, imageio, model, real_sets, steps
-from . import config as config_mod
-from .runtime import Runtime, all_mean, barrier, setup, teardown
+from cloth_render.dataset import shards
+from train import config as config_mod
+from train.data import imageio, real_sets
+from train.data import loader as data
+from train.model import checkpoint, steps
+from train.model import networks as model
+from train.model.runtime import Runtime, all_mean, barrier, setup, teardown
 
 REAL_STREAMS = {"real": 1, "real_shading": 2, "textured": 3}   # seeds of the real batch streams
 
@@ -87,7 +89,7 @@ def to_device(batch: dict, rt: Runtime) -> dict:
 
 def image_grid(batch: dict, pred, n: int = 4) -> np.ndarray:
     """Rows: input, GT R, R^, GT S, S^ (predictions least-squares scaled to GT), sRGB (H, W, 3) uint8."""
-    from .losses import si_scale
+    from train.model.losses import si_scale
     r, s = pred
     m = batch["mask"][:n]
     gt_s = batch["shading"][:n]

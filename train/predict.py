@@ -6,7 +6,7 @@ writes pred/<stem>.reflectance.exr, <stem>.shading.exr (linear, half) and sRGB
 previews <stem>.reflectance.png, <stem>.shading.png. PNG/JPEG inputs are
 decoded from sRGB unless --linear; EXR inputs are linear.
 
-`Predictor` is the interface of docs/CONTRACTS.md, used by train.evaluate:
+`Predictor` is the interface of docs/CONTRACTS.md, used by train.evaluation.evaluate:
     Predictor.from_checkpoint(path, device=None)(image HxWx3 float32 linear) -> (R, S), each HxWx3.
 The network's R^ and S^ are defined up to a scale each (si-MSE); S^ is scaled so
 that R^ * S^ fits the input in least squares, so the pair is a decomposition of
@@ -24,13 +24,14 @@ import torch
 import torch.nn.functional as F
 from tqdm import tqdm
 
-from . import checkpoint, imageio
-from .model import UNet
-from .runtime import pick_device
+from train.data import imageio
+from train.model import checkpoint
+from train.model.networks import UNet
+from train.model.runtime import pick_device
 
 
 class Predictor:
-    accepts_mask = True   # train.evaluate passes the valid-pixel mask when a predictor takes one
+    accepts_mask = True   # train.evaluation.evaluate passes the valid-pixel mask when a predictor takes one
 
     def __init__(self, net: UNet, device: torch.device, bf16: bool = False, max_side: int | None = None):
         self.net, self.device, self.bf16, self.max_side = net.eval().to(device), device, bf16, max_side

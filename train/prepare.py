@@ -6,7 +6,7 @@ Decoding three half/ZIP EXRs per sample caps a 2-core machine near ~150
 samples/s at 512^2; `.npy` payloads at the training size decode many times
 faster. Each sample is resized so its short side is --size (area filter),
 shading re-derived as image / albedo so image = albedo x shading still holds
-in half precision (cloth_render.intrinsics.for_storage), and written as
+in half precision (cloth_render.dataset.intrinsics.for_storage), and written as
 `<key>.{image,albedo,shading,alpha}.npy` (float16), `<key>.seg.npy` (uint8) and
 `<key>.json` (the sample's metadata). The cache has the generator's layout
 (CACHE/shards/shard-NNNNNN.tar + CACHE/index.json), so train.fit --data takes
@@ -28,10 +28,10 @@ import numpy as np
 import webdataset as wds
 from tqdm import tqdm
 
-from cloth_render import intrinsics, shards
-from cloth_render.passes import Pass
-
-from . import augment, data
+from cloth_render.dataset import intrinsics, shards
+from cloth_render.dataset.passes import Pass
+from train.data import augment
+from train.data import loader as data
 
 
 def _npy(arr: np.ndarray) -> bytes:

@@ -3,9 +3,22 @@
 Contract in docs/CONTRACTS.md ("Avatars"); details in docs/avatars.md.
 """
 
-from .body import BodyRanges, BodySpec, ManifestError, default_body, draw_body, load_body_ranges
-from .model import AvatarModel, get_model
-from .poses import PoseLibrary, PoseSpec, draw_pose, load_pose_library, perturb
+from cloth_render.avatars.body import (
+    BodyRanges,
+    BodySpec,
+    ManifestError,
+    default_body,
+    draw_body,
+    load_body_ranges,
+)
+from cloth_render.avatars.model import AvatarModel, get_model
+from cloth_render.avatars.poses import (
+    PoseLibrary,
+    PoseSpec,
+    draw_pose,
+    load_pose_library,
+    perturb,
+)
 
 __all__ = [
     "AvatarModel", "BodyRanges", "BodySpec", "ManifestError", "PoseLibrary", "PoseSpec",

@@ -14,9 +14,9 @@ def _threads():
 
 
 def main(argv=None) -> int:
-    from .body import BODIES_YAML, SKIN_TONES_YAML
-    from .intersect import DEFAULT_MAX_AREA_CM2
-    from .poses import POSES_YAML
+    from cloth_render.avatars.body import BODIES_YAML, SKIN_TONES_YAML
+    from cloth_render.avatars.intersect import DEFAULT_MAX_AREA_CM2
+    from cloth_render.avatars.poses import POSES_YAML
 
     ap = argparse.ArgumentParser(prog="python -m cloth_render.avatars",
                                  description="Avatar tools: pose contact sheet and self-intersection statistics.")
@@ -40,17 +40,17 @@ def main(argv=None) -> int:
     a = ap.parse_args(argv)
     _threads()
     if a.cmd == "preview":
-        from .preview import contact_sheet
+        from cloth_render.avatars.preview import contact_sheet
         rows = contact_sheet(a.out, a.poses, a.bodies, a.seed, a.columns, a.max_area)
         for r in rows:
             if r.repaired or r.rejected:
                 print(f"  {r.pose}: worst as authored {r.worst_pair}; repaired {r.repaired}, rejected {r.rejected}")
         print(f"wrote {a.out}: {len(rows)} poses x {a.bodies} bodies")
         return 0
-    from .body import load_body_ranges
-    from .model import get_model
-    from .poses import load_pose_library
-    from .stats import measure
+    from cloth_render.avatars.body import load_body_ranges
+    from cloth_render.avatars.model import get_model
+    from cloth_render.avatars.poses import load_pose_library
+    from cloth_render.avatars.stats import measure
     ranges = load_body_ranges(a.bodies, a.skin_tones)
     library = load_pose_library(a.poses, get_model().bone_labels)
     print(measure(np.random.default_rng(a.seed), ranges, library, a.n, a.max_area, a.frames).summary())

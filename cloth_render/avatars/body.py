@@ -14,17 +14,13 @@ from typing import Any
 
 import numpy as np
 
-from ..configio import ConfigError, load_yaml
+from cloth_render.configio import ManifestError, load_mapping
 
 MANIFEST_DIR = Path(__file__).resolve().parents[2] / "assets_manifest"
 BODIES_YAML = MANIFEST_DIR / "bodies.yaml"
 SKIN_TONES_YAML = MANIFEST_DIR / "skin_tones.yaml"
 
 PHENOTYPES = ("gender", "age", "muscle", "weight", "height", "proportions")
-
-
-class ManifestError(ConfigError):
-    """A manifest file is malformed: `<file>: <key>: <what is wrong>`."""
 
 
 @dataclass(frozen=True)
@@ -83,8 +79,8 @@ def _mapping(path, key: str, v) -> dict:
 
 
 def read_manifest(path: Path) -> dict:
-    """The YAML mapping in `path` (unreadable or malformed files: ConfigError naming the file)."""
-    return _mapping(path, "<top level>", load_yaml(path))
+    """The YAML mapping in `path` (unreadable or malformed files: ManifestError naming the file)."""
+    return load_mapping(path, "manifest")
 
 
 def load_phenotype_ranges(path: Path = BODIES_YAML) -> dict[str, tuple[float, float]]:

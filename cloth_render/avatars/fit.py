@@ -16,10 +16,14 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from .body import BodySpec
-from .intersect import DEFAULT_MAX_AREA_CM2, IntersectionReport, get_checker
-from .model import get_model
-from .poses import PoseLibrary, PoseSpec, draw_pose
+from cloth_render.avatars.body import BodySpec
+from cloth_render.avatars.intersect import (
+    DEFAULT_MAX_AREA_CM2,
+    IntersectionReport,
+    get_checker,
+)
+from cloth_render.avatars.model import get_model
+from cloth_render.avatars.poses import PoseLibrary, PoseSpec, draw_pose
 
 ARM_CHAIN = ("clavicle", "shoulder01", "upperarm01", "upperarm02", "lowerarm01", "lowerarm02", "wrist")
 LEG_CHAIN = ("upperleg01", "upperleg02", "lowerleg01", "lowerleg02", "foot")

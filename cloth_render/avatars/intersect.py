@@ -102,13 +102,13 @@ def get_checker() -> SelfIntersection:
     global _CHECKER
     with _LOCK:
         if _CHECKER is None:
-            from .model import get_model
+            from cloth_render.avatars.model import get_model
             _CHECKER = SelfIntersection(get_model())
         return _CHECKER
 
 
 def check_pose(body, pose) -> IntersectionReport:
     """Measure the posed body; callers compare with `report.passed(max_area_cm2)`."""
-    from .model import get_model
+    from cloth_render.avatars.model import get_model
 
     return get_checker().measure(get_model().posed(body, pose))

@@ -20,12 +20,15 @@ from __future__ import annotations
 import os
 import threading
 from pathlib import Path
+from typing import TYPE_CHECKING
 
 import numpy as np
 import torch
 
-from .body import BodySpec
-from .poses import PoseSpec
+from cloth_render.avatars.body import BodySpec
+
+if TYPE_CHECKING:  # poses.py reads the rig's bone names from this module at run time
+    from cloth_render.avatars.poses import PoseSpec
 
 # Anny builds its cache on first construction; a user's clone keeps it in the
 # project's cache dir instead of the home directory.
@@ -99,7 +102,7 @@ class AvatarModel:
         return self._forward(body, self.deltas({}))[0][0]
 
     def posed(self, body: BodySpec, pose: PoseSpec | dict) -> np.ndarray:
-        rot = pose.rotations_deg if isinstance(pose, PoseSpec) else pose
+        rot = getattr(pose, "rotations_deg", pose)
         return self._forward(body, self.deltas(rot))[0][0]
 
     def transition(self, body: BodySpec, pose: PoseSpec | dict, n_frames: int, ease: bool = True) -> np.ndarray:
@@ -112,12 +115,12 @@ class AvatarModel:
         t = np.linspace(0.0, 1.0, n_frames)
         if ease:
             t = t * t * (3.0 - 2.0 * t)
-        rot = pose.rotations_deg if isinstance(pose, PoseSpec) else pose
+        rot = getattr(pose, "rotations_deg", pose)
         return self._forward(body, self.deltas(rot, t))[0]
 
     def bone_heads(self, body: BodySpec, pose: PoseSpec | dict | None = None) -> np.ndarray:
         """(J, 3) posed bone heads in the world frame (for checks and previews)."""
-        rot = {} if pose is None else (pose.rotations_deg if isinstance(pose, PoseSpec) else pose)
+        rot = {} if pose is None else (getattr(pose, "rotations_deg", pose))
         _, bones = self._forward(body, self.deltas(rot))
         return bones[0, :, :3, 3]
 

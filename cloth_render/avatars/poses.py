@@ -17,7 +17,8 @@ from typing import Any, Sequence
 
 import numpy as np
 
-from .body import MANIFEST_DIR, ManifestError, read_manifest
+from cloth_render.avatars.body import MANIFEST_DIR, read_manifest
+from cloth_render.configio import ManifestError
 
 POSES_YAML = MANIFEST_DIR / "poses.yaml"
 AXES = ("x", "y", "z")
@@ -196,7 +197,7 @@ def load_pose_library(path: Path = POSES_YAML, bone_labels: Sequence[str] | None
     ck = _Checker(path)
     data = read_manifest(path)
     if bone_labels is None:
-        from .model import get_model
+        from cloth_render.avatars.model import get_model
         bone_labels = get_model().bone_labels
     bones = set(bone_labels)
     for key in ("joint_limits", "poses"):

@@ -17,12 +17,12 @@ import numpy as np
 from PIL import Image, ImageDraw
 from tqdm import tqdm
 
-from .body import BodySpec, draw_body, load_body_ranges
-from .fit import repair_pose
-from .intersect import DEFAULT_MAX_AREA_CM2
-from .model import get_model
-from .poses import POSES_YAML, load_pose_library
-from .raster import render
+from cloth_render.avatars.body import BodySpec, draw_body, load_body_ranges
+from cloth_render.avatars.fit import repair_pose
+from cloth_render.avatars.intersect import DEFAULT_MAX_AREA_CM2
+from cloth_render.avatars.model import get_model
+from cloth_render.avatars.poses import POSES_YAML, load_pose_library
+from cloth_render.avatars.raster import render
 
 TILE = (300, 170)       # (height, width) of one body view
 HEADER = 16

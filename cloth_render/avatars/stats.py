@@ -14,11 +14,11 @@ from dataclasses import dataclass, field
 import numpy as np
 from tqdm import tqdm
 
-from .body import BodyRanges, draw_body
-from .fit import repair_pose
-from .intersect import DEFAULT_MAX_AREA_CM2
-from .model import get_model
-from .poses import PoseLibrary, draw_pose
+from cloth_render.avatars.body import BodyRanges, draw_body
+from cloth_render.avatars.fit import repair_pose
+from cloth_render.avatars.intersect import DEFAULT_MAX_AREA_CM2
+from cloth_render.avatars.model import get_model
+from cloth_render.avatars.poses import PoseLibrary, draw_pose
 
 
 @dataclass

@@ -11,9 +11,9 @@ from pathlib import Path
 import bpy
 import numpy as np
 
-from .. import exr
-from ..config import RenderSection
-from ..passes import PASSES, Pass
+from cloth_render.config import RenderSection
+from cloth_render.dataset import exr
+from cloth_render.dataset.passes import PASSES, Pass
 
 # Which view-layer switch produces each pass.
 _LAYER_FLAGS = {

@@ -5,10 +5,10 @@ from __future__ import annotations
 import bpy
 import numpy as np
 
-from ..config import RenderSection
-from ..passes import Pass
-from ..scene_desc import CameraDesc, MeshDesc, SceneDesc, Variant
-from . import materials, render
+from cloth_render.blender import materials, render
+from cloth_render.config import RenderSection
+from cloth_render.dataset.passes import Pass
+from cloth_render.sample.scene_desc import CameraDesc, MeshDesc, SceneDesc, Variant
 
 MAX_POINT_LIGHTS = 256
 

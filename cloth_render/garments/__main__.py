@@ -14,7 +14,7 @@ from tqdm import tqdm
 
 
 def _body_and_frames(pose_name: str, n_frames: int, body=None):
-    from ..avatars import default_body, get_model, load_pose_library
+    from cloth_render.avatars import default_body, get_model, load_pose_library
 
     model = get_model()
     body = body or default_body()
@@ -23,18 +23,19 @@ def _body_and_frames(pose_name: str, n_frames: int, body=None):
 
 
 def cmd_preview(a) -> int:
-    from ..drape import DrapeSettings, drape
-    from . import preview
-    from .assemble import build_flat
-    from .catalogue import garment_spec, load_catalogue
-    from .measure import measure_body
-    from .spec import OutfitSpec
+    from cloth_render.config import DrapeSection
+    from cloth_render.garments import preview
+    from cloth_render.garments.assemble import build_flat
+    from cloth_render.garments.catalogue import garment_spec, load_catalogue
+    from cloth_render.garments.drape import drape
+    from cloth_render.garments.measure import measure_body
+    from cloth_render.garments.spec import OutfitSpec
 
     cat = load_catalogue(a.manifest, a.fabrics)
     types = a.types or cat.types
     model, frames = _body_and_frames(a.pose, a.frames)
     m = measure_body(frames[0], model.faces)
-    s = DrapeSettings(resolution_m=a.resolution, cache_dir=a.cache_dir, settle_frames=a.settle)
+    s = DrapeSection(resolution_m=a.resolution, cache_dir=Path(a.cache_dir), settle_frames=a.settle)
     rows = []
     for t in tqdm(types, desc="drape per type"):
         mdl = [x for x in cat.models if x.garment_type == t][a.model_index % max(1, len([x for x in cat.models if x.garment_type == t]))]
@@ -54,7 +55,7 @@ def cmd_preview(a) -> int:
 
 
 def cmd_manifest(a) -> int:
-    from .catalogue import generate_models
+    from cloth_render.garments.catalogue import generate_models
 
     models = generate_models(np.random.default_rng(a.seed), a.per_type)
     header = (f"# Garment models: a template type + fixed parameters + fabric each (docs/garments.md).\n"
@@ -71,14 +72,14 @@ def cmd_manifest(a) -> int:
 
 def cmd_check(a) -> int:
     """Build every model's flats on a few bodies: seams, triangulation, placement (no Blender)."""
-    from ..avatars import draw_body, get_model, load_body_ranges
-    from .assemble import build_flat
-    from .body import BodySurface
-    from .catalogue import load_catalogue
-    from .measure import Slicer, measure_body
-    from .placement import place
-    from .spec import GarmentSpec
-    from .triangulate import triangulate
+    from cloth_render.avatars import draw_body, get_model, load_body_ranges
+    from cloth_render.garments.assemble import build_flat
+    from cloth_render.garments.body import BodySurface
+    from cloth_render.garments.catalogue import load_catalogue
+    from cloth_render.garments.measure import Slicer, measure_body
+    from cloth_render.garments.placement import place
+    from cloth_render.garments.spec import GarmentSpec
+    from cloth_render.garments.triangulate import triangulate
 
     cat = load_catalogue(a.manifest, a.fabrics)
     model, ranges, rng = get_model(), load_body_ranges(), np.random.default_rng(a.seed)
@@ -109,16 +110,14 @@ def cmd_check(a) -> int:
 
 def _rate_settings(a):
     """Drape settings and transition frames: a pipeline config's drape section, or the flags."""
-    from ..drape import DrapeSettings
+    from dataclasses import replace
+
+    from cloth_render.config import DrapeSection, load
 
     if a.config:
-        from ..config import load
-        from ..configio import to_dict
-
         cfg = load(a.config)
-        d = dict(to_dict(cfg.drape), cache_dir=a.cache_dir, retries=a.retries)
-        return DrapeSettings.from_any(d), cfg.drape.transition_frames
-    return DrapeSettings(resolution_m=a.resolution, cache_dir=a.cache_dir, retries=a.retries), a.frames
+        return replace(cfg.drape, cache_dir=Path(a.cache_dir), retries=a.retries), cfg.drape.transition_frames
+    return DrapeSection(resolution_m=a.resolution, cache_dir=Path(a.cache_dir), retries=a.retries), a.frames
 
 
 def cmd_rates(a) -> int:
@@ -127,11 +126,20 @@ def cmd_rates(a) -> int:
     Runs Blender. Poses are drawn as the generator draws them (spec.draw_drape): a library
     pose repaired or redrawn until the body does not pass through itself (avatars/fit.py).
     """
-    from ..avatars import draw_body, get_model, load_body_ranges, load_pose_library
-    from ..avatars.fit import draw_fitting_pose
-    from ..drape import drape
-    from .catalogue import draw_outfit, garment_spec, load_catalogue
-    from .spec import OutfitSpec
+    from cloth_render.avatars import (
+        draw_body,
+        get_model,
+        load_body_ranges,
+        load_pose_library,
+    )
+    from cloth_render.avatars.fit import draw_fitting_pose
+    from cloth_render.garments.catalogue import (
+        draw_outfit,
+        garment_spec,
+        load_catalogue,
+    )
+    from cloth_render.garments.drape import drape
+    from cloth_render.garments.spec import OutfitSpec
 
     cat = load_catalogue(a.manifest, a.fabrics)
     model, ranges, lib = get_model(), load_body_ranges(), load_pose_library()
@@ -175,8 +183,8 @@ def cmd_rates(a) -> int:
 
 
 def main(argv=None) -> int:
-    from .catalogue import GARMENTS_YAML
-    from .fabrics import FABRICS_YAML
+    from cloth_render.garments.catalogue import GARMENTS_YAML
+    from cloth_render.garments.fabrics import FABRICS_YAML
 
     p = argparse.ArgumentParser(prog="python -m cloth_render.garments", description=__doc__)
     p.add_argument("--manifest", default=str(GARMENTS_YAML), help="garment manifest (default: %(default)s)")

@@ -10,14 +10,14 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from .body import BodySurface
-from .external import load_external
-from .flat import GarmentFlat, validate
-from .measure import BodyMeasurements, Slicer, measure_body
-from .placement import TubeSections, place
-from .spec import GarmentSpec, OutfitSpec
-from .templates import get_template
-from .triangulate import GarmentMesh, triangulate
+from cloth_render.garments.body import BodySurface
+from cloth_render.garments.external import load_external
+from cloth_render.garments.flat import GarmentFlat, validate
+from cloth_render.garments.measure import BodyMeasurements, Slicer, measure_body
+from cloth_render.garments.placement import TubeSections, place
+from cloth_render.garments.spec import GarmentSpec, OutfitSpec
+from cloth_render.garments.templates import get_template
+from cloth_render.garments.triangulate import GarmentMesh, triangulate
 
 REST_PANEL_SPACING_M = 3.0  # panels sit apart in the rest shape: no rest-state contacts
 

@@ -13,11 +13,10 @@ from pathlib import Path
 
 import numpy as np
 
-from ..configio import ConfigError, safe_path
-from .errors import ManifestError, read_yaml
-from .fabrics import FABRICS_YAML, Fabric, load_fabrics
-from .spec import GarmentSpec, OutfitSpec
-from .templates import TEMPLATES
+from cloth_render.configio import ConfigError, ManifestError, load_mapping, safe_path
+from cloth_render.garments.fabrics import FABRICS_YAML, Fabric, load_fabrics
+from cloth_render.garments.spec import GarmentSpec, OutfitSpec
+from cloth_render.garments.templates import TEMPLATES
 
 GARMENTS_YAML = Path(__file__).resolve().parents[2] / "assets_manifest" / "garments.yaml"
 ROLES = ("top", "bottom", "dress", "outer")
@@ -91,7 +90,9 @@ def _model(path: Path, i: int, raw, fabrics: dict[str, Fabric]) -> Model:
             full = safe_path(path.parent, src, path, f"{where}.source")
         except ConfigError as exc:
             raise ManifestError(str(exc)) from None
-        from .external import load_external  # validates now: a bad file fails at load time
+        from cloth_render.garments.external import (
+            load_external,  # validates now: a bad file fails at load time
+        )
 
         try:
             load_external(full, name=mid)
@@ -121,7 +122,7 @@ def load_catalogue(manifest: Path = GARMENTS_YAML, fabrics: Path = FABRICS_YAML,
     """Read and check the manifest; `types` keeps only those garment types (empty: all)."""
     path = Path(manifest)
     table = load_fabrics(fabrics)
-    raw = read_yaml(path, "garment manifest")
+    raw = load_mapping(path, "garment manifest")
     if not isinstance(raw.get("models"), list) or not raw["models"]:
         _fail(path, "models", "must be a non-empty list of garment models")
     models = [_model(path, i, m, table) for i, m in enumerate(raw["models"])]

@@ -15,7 +15,7 @@ from pathlib import Path
 
 import numpy as np
 
-from .triangulate import GarmentMesh
+from cloth_render.garments.triangulate import GarmentMesh
 
 SUFFIXES = (".obj", ".gltf", ".glb", ".ply")
 MIN_EXTENT_M, MAX_EXTENT_M = 0.15, 2.5

@@ -5,7 +5,7 @@ from __future__ import annotations
 from dataclasses import asdict, dataclass
 from pathlib import Path
 
-from .errors import ManifestError, read_yaml
+from cloth_render.configio import ManifestError, load_mapping
 
 FABRICS_YAML = Path(__file__).resolve().parents[2] / "assets_manifest" / "fabrics.yaml"
 FIELDS = ("gsm", "tension", "compression", "shear", "bending", "damping", "bending_damping",
@@ -45,7 +45,7 @@ class Fabric:
 
 def load_fabrics(path: Path = FABRICS_YAML) -> dict[str, Fabric]:
     path = Path(path)
-    raw = read_yaml(path, "fabric presets")
+    raw = load_mapping(path, "fabric presets")
     if not isinstance(raw.get("fabrics"), dict) or not raw["fabrics"]:
         raise ManifestError(f"{path}: key 'fabrics' must map fabric names to settings")
     scale = raw.get("mass_scale", 1.0)

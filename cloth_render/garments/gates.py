@@ -5,9 +5,10 @@ from __future__ import annotations
 from dataclasses import asdict, dataclass
 
 import numpy as np
-from .body import BodySurface
-from .triangulate import unique_edges
-from .welding import weld_map
+
+from cloth_render.garments.body import BodySurface
+from cloth_render.garments.triangulate import unique_edges
+from cloth_render.garments.welding import weld_map
 
 
 @dataclass(frozen=True)

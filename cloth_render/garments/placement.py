@@ -13,10 +13,10 @@ from __future__ import annotations
 
 import numpy as np
 
-from .body import BodySurface
-from .flat import GarmentFlat, Placement
-from .measure import BodyMeasurements, Slicer, Tube, limb_section
-from .triangulate import GarmentMesh
+from cloth_render.garments.body import BodySurface
+from cloth_render.garments.flat import GarmentFlat, Placement
+from cloth_render.garments.measure import BodyMeasurements, Slicer, Tube, limb_section
+from cloth_render.garments.triangulate import GarmentMesh
 
 ARMS = ("arm_l", "arm_r")
 LEGS = ("leg_l", "leg_r")

@@ -12,8 +12,8 @@ import colorsys
 import numpy as np
 from PIL import Image, ImageDraw
 
-from ..avatars.raster import render
-from .flat import GarmentFlat
+from cloth_render.avatars.raster import render
+from cloth_render.garments.flat import GarmentFlat
 
 TILE_H = 300
 SKIN = (0.80, 0.65, 0.55)

@@ -10,8 +10,8 @@ from __future__ import annotations
 
 import numpy as np
 
-from .body import BodySurface
-from .welding import relax_rest
+from cloth_render.garments.body import BodySurface
+from cloth_render.garments.welding import relax_rest
 
 NEAR_INNER_M = 0.03  # an outer-layer vertex this close to an inner garment is kept outside it
 

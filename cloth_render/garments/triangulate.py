@@ -16,7 +16,12 @@ import numpy as np
 from matplotlib.path import Path
 from scipy.spatial import Delaunay
 
-from .flat import GarmentError, GarmentFlat, Panel, resample_polyline
+from cloth_render.garments.flat import (
+    GarmentError,
+    GarmentFlat,
+    Panel,
+    resample_polyline,
+)
 
 
 @dataclass

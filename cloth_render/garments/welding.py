@@ -16,7 +16,7 @@ import numpy as np
 from scipy.sparse import coo_matrix
 from scipy.sparse.csgraph import connected_components
 
-from .triangulate import unique_edges
+from cloth_render.garments.triangulate import unique_edges
 
 
 @dataclass(frozen=True)

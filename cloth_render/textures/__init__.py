@@ -3,12 +3,18 @@
 See docs/textures.md. The public API is re-exported here.
 """
 
-from .builder import BuildError, build, ensure_built
-from .choice import TextureChoice, draw_choice, uv_transform
-from .colour import ALBEDO_MAX, ALBEDO_MIN
-from .manifest import ManifestError, TextureEntry, TextureLibrary, default_manifest, load_library
-from .sampling import sample_linear, texels
-from .userfiles import UserImageError
+from cloth_render.textures.builder import BuildError, build, ensure_built
+from cloth_render.textures.choice import TextureChoice, draw_choice, uv_transform
+from cloth_render.textures.colour import ALBEDO_MAX, ALBEDO_MIN
+from cloth_render.textures.manifest import (
+    ManifestError,
+    TextureEntry,
+    TextureLibrary,
+    default_manifest,
+    load_library,
+)
+from cloth_render.textures.sampling import sample_linear, texels
+from cloth_render.textures.userfiles import UserImageError
 
 __all__ = [
     "ALBEDO_MAX", "ALBEDO_MIN", "BuildError", "ManifestError", "TextureChoice", "TextureEntry",

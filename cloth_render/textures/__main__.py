@@ -7,8 +7,14 @@ import os
 import sys
 from pathlib import Path
 
-from . import builder as build_mod
-from .manifest import ManifestError, default_manifest, load_library, read_manifest, write_manifest
+from cloth_render.textures import builder as build_mod
+from cloth_render.textures.manifest import (
+    ManifestError,
+    default_manifest,
+    load_library,
+    read_manifest,
+    write_manifest,
+)
 
 
 def _workers(v: str) -> int:
@@ -33,7 +39,7 @@ def cmd_build(args) -> int:
 
 
 def cmd_preview(args) -> int:
-    from .preview import contact_sheet
+    from cloth_render.textures.preview import contact_sheet
 
     lib = _library(args)
     build_mod.build(lib, progress=not args.no_progress, workers=args.workers)
@@ -44,7 +50,7 @@ def cmd_preview(args) -> int:
 
 
 def cmd_catalogue(args) -> int:
-    from .catalogue import build_catalogue
+    from cloth_render.textures.catalogue import build_catalogue
 
     manifest = Path(args.manifest) if args.manifest else default_manifest()
     keep = []
@@ -62,7 +68,7 @@ def cmd_catalogue(args) -> int:
 
 
 def cmd_check(args) -> int:
-    from .quality import check_library
+    from cloth_render.textures.quality import check_library
 
     lib = _library(args)
     build_mod.build(lib, progress=not args.no_progress, workers=args.workers)

@@ -23,8 +23,14 @@ import numpy as np
 from PIL import Image
 from tqdm import tqdm
 
-from . import registry, userfiles
-from .manifest import TextureEntry, TextureLibrary, read_manifest, sha256_file, write_manifest
+from cloth_render.textures import registry, userfiles
+from cloth_render.textures.manifest import (
+    TextureEntry,
+    TextureLibrary,
+    read_manifest,
+    sha256_file,
+    write_manifest,
+)
 
 
 class BuildError(RuntimeError):

@@ -12,8 +12,17 @@ from __future__ import annotations
 import numpy as np
 from tqdm import tqdm
 
-from . import metrics, registry
-from .palettes import ANIMAL, BRIGHT, CAMO, COLOURS, DARK, LIGHT, colourway, pick
+from cloth_render.textures import metrics, registry
+from cloth_render.textures.palettes import (
+    ANIMAL,
+    BRIGHT,
+    CAMO,
+    COLOURS,
+    DARK,
+    LIGHT,
+    colourway,
+    pick,
+)
 
 CATALOGUE_SEED = 20240617
 PREVIEW_SIZE = 128          # catalogue screening resolution (signatures are 64 px)

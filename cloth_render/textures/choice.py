@@ -14,7 +14,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from .manifest import TextureEntry, TextureLibrary
+from cloth_render.textures.manifest import TextureEntry, TextureLibrary
 
 
 @dataclass(frozen=True)

@@ -10,9 +10,18 @@ from __future__ import annotations
 import numpy as np
 from PIL import Image, ImageDraw, ImageFont
 
-from . import params as P
-from .raster import box_down, composite, fill, lin, poly_mask, rotate_points, stamp_max, voronoi
-from .registry import family
+from cloth_render.textures import params as P
+from cloth_render.textures.raster import (
+    box_down,
+    composite,
+    fill,
+    lin,
+    poly_mask,
+    rotate_points,
+    stamp_max,
+    voronoi,
+)
+from cloth_render.textures.registry import family
 
 GEOMETRIC_STYLES = ("checkerboard", "chevron", "argyle", "hexagons", "triangles", "rings", "waves", "diamonds")
 _GEOMETRIC = {

@@ -9,10 +9,19 @@ from __future__ import annotations
 
 import numpy as np
 
-from . import params as P
-from .raster import (composite, fill, grid, lin, nearest_sites, scatter, spectral_noise, threshold_aa,
-                     voronoi)
-from .registry import family
+from cloth_render.textures import params as P
+from cloth_render.textures.raster import (
+    composite,
+    fill,
+    grid,
+    lin,
+    nearest_sites,
+    scatter,
+    spectral_noise,
+    threshold_aa,
+    voronoi,
+)
+from cloth_render.textures.registry import family
 
 CAMO_STYLES = ("woodland", "desert", "digital", "tiger", "blotch")
 _CAMO = {

@@ -9,9 +9,19 @@ from __future__ import annotations
 
 import numpy as np
 
-from . import params as P
-from .raster import composite, ellipse, fill, lin, nearest_sites, poly_mask, rotate_points, scatter, sdf_coverage
-from .registry import family
+from cloth_render.textures import params as P
+from cloth_render.textures.raster import (
+    composite,
+    ellipse,
+    fill,
+    lin,
+    nearest_sites,
+    poly_mask,
+    rotate_points,
+    scatter,
+    sdf_coverage,
+)
+from cloth_render.textures.registry import family
 
 # ----------------------------------------------------------------- polka dots
 _DOTS = {

@@ -11,9 +11,9 @@ from __future__ import annotations
 
 import numpy as np
 
-from . import params as P
-from .raster import box_down, lin, profile, spectral_noise
-from .registry import family
+from cloth_render.textures import params as P
+from cloth_render.textures.raster import box_down, lin, profile, spectral_noise
+from cloth_render.textures.registry import family
 
 WEAVES = ("plain", "twill21", "twill22", "twill31", "herringbone")
 _HERRING = 8  # warp threads per herringbone zig

@@ -8,9 +8,9 @@ from __future__ import annotations
 
 import numpy as np
 
-from . import params as P
-from .raster import box_down, lin, periodic_smooth, spectral_noise
-from .registry import family
+from cloth_render.textures import params as P
+from cloth_render.textures.raster import box_down, lin, periodic_smooth, spectral_noise
+from cloth_render.textures.registry import family
 
 KNIT_MOTIFS = ("plain", "stripes", "fairisle", "argyle", "birdseye", "nordic")
 _KNIT = {

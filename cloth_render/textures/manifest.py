@@ -30,8 +30,9 @@ from pathlib import Path
 
 import yaml
 
-from . import registry, userfiles
-from .params import ParamError
+from cloth_render.configio import ManifestError, load_mapping
+from cloth_render.textures import registry, userfiles
+from cloth_render.textures.params import ParamError
 
 VERSION = 1
 DB_DIR = "db"
@@ -46,10 +47,6 @@ KEYS = {
     "file": _COMMON_KEYS | {"file"},
 }
 COLOUR_SPACES = ("sRGB", "linear")
-
-
-class ManifestError(ValueError):
-    pass
 
 
 def default_manifest() -> Path:
@@ -202,16 +199,7 @@ def _entry(d, i: int, manifest: Path, root: Path) -> TextureEntry:
 
 
 def read_manifest(manifest: Path) -> dict:
-    try:
-        text = manifest.read_text(encoding="utf-8")
-    except OSError as exc:
-        raise ManifestError(f"{manifest}: cannot read texture manifest ({exc.strerror})") from None
-    try:
-        doc = yaml.safe_load(text)
-    except yaml.YAMLError as exc:
-        raise ManifestError(f"{manifest}: not valid YAML: {exc}") from None
-    if not isinstance(doc, dict):
-        raise ManifestError(f"{manifest}: must be a mapping with keys 'version' and 'textures'")
+    doc = load_mapping(manifest, "texture manifest (keys 'version' and 'textures')")
     unknown = sorted(set(doc) - {"version", "textures"})
     if unknown:
         raise ManifestError(f"{manifest}: unknown top-level key {unknown[0]!r}; expected 'version', 'textures'")

@@ -31,8 +31,8 @@ from __future__ import annotations
 import cv2
 import numpy as np
 
-from .colour import linear_to_lab, srgb8_to_linear
-from .raster import box_down
+from cloth_render.textures.colour import linear_to_lab, srgb8_to_linear
+from cloth_render.textures.raster import box_down
 
 NEAR_IDENTICAL = 5.0
 SIGNATURE_SIZE = 64

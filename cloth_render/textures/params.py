@@ -12,7 +12,7 @@ import copy
 from dataclasses import dataclass
 from typing import Any
 
-from .colour import is_hex
+from cloth_render.textures.colour import is_hex
 
 
 class ParamError(ValueError):

@@ -8,9 +8,9 @@ from pathlib import Path
 import numpy as np
 from PIL import Image, ImageDraw, ImageFont
 
-from .colour import linear_to_srgb
-from .manifest import TextureLibrary
-from .sampling import texels
+from cloth_render.textures.colour import linear_to_srgb
+from cloth_render.textures.manifest import TextureLibrary
+from cloth_render.textures.sampling import texels
 
 LABEL_PX = 9
 

@@ -11,10 +11,15 @@ from dataclasses import dataclass, field
 import numpy as np
 from tqdm import tqdm
 
-from . import metrics
-from .colour import ALBEDO_MAX, ALBEDO_MIN, linear_to_srgb, srgb8_to_linear
-from .manifest import TextureLibrary
-from .sampling import texels
+from cloth_render.textures import metrics
+from cloth_render.textures.colour import (
+    ALBEDO_MAX,
+    ALBEDO_MIN,
+    linear_to_srgb,
+    srgb8_to_linear,
+)
+from cloth_render.textures.manifest import TextureLibrary
+from cloth_render.textures.sampling import texels
 
 # A single-colour fabric's albedo varies by at most this (std / mean per channel);
 # grain 0.015 on a solid gives ~0.015.

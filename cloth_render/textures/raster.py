@@ -11,7 +11,7 @@ import numpy as np
 from PIL import Image, ImageDraw
 from scipy.spatial import cKDTree
 
-from .colour import hex_to_linear
+from cloth_render.textures.colour import hex_to_linear
 
 
 def grid(n: int) -> tuple[np.ndarray, np.ndarray]:

@@ -14,9 +14,9 @@ from typing import Callable
 
 import numpy as np
 
-from . import params as P
-from .colour import clip_albedo, to_srgb8
-from .raster import spectral_noise
+from cloth_render.textures import params as P
+from cloth_render.textures.colour import clip_albedo, to_srgb8
+from cloth_render.textures.raster import spectral_noise
 
 _MODULES = ("families_woven", "families_print", "families_graphic", "families_organic", "families_yarn")
 

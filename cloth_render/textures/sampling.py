@@ -19,9 +19,9 @@ from pathlib import Path
 import numpy as np
 from PIL import Image
 
-from . import userfiles
-from .colour import srgb8_to_linear, srgb_to_linear
-from .manifest import TextureEntry
+from cloth_render.textures import userfiles
+from cloth_render.textures.colour import srgb8_to_linear, srgb_to_linear
+from cloth_render.textures.manifest import TextureEntry
 
 
 @lru_cache(maxsize=64)

@@ -14,7 +14,7 @@ from pathlib import Path
 import numpy as np
 from PIL import Image, UnidentifiedImageError
 
-from .. import exr
+from cloth_render.dataset import exr
 
 MIN_EDGE = 64
 MAX_EDGE = 8192

@@ -9,13 +9,12 @@ from dataclasses import replace
 
 from tqdm import tqdm
 
-from train.annotations import AnnotationError
-
-from . import classify
-from .build import BuildParams, build, classify_items, open_source
-from .items import ItemParams, extract_items, photo_of
-from .labels import Label, read_labels
-from .parsing import RealDataError
+from train.evaluation.annotations import AnnotationError
+from train.realdata import classify
+from train.realdata.build import BuildParams, build, classify_items, open_source
+from train.realdata.items import ItemParams, extract_items, photo_of
+from train.realdata.labels import Label, read_labels
+from train.realdata.parsing import RealDataError
 
 
 def _labelled(source_spec: str, labels: dict[str, Label], params: classify.ClassifierParams,

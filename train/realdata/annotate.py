@@ -21,11 +21,10 @@ import cv2
 import numpy as np
 import scipy.ndimage as ndi
 
-from train import annotations
-
-from .groups import EXCLUDE
-from .items import Item
-from .parsing import ParsedPhoto, present_labels
+from train.evaluation import annotations
+from train.realdata.groups import EXCLUDE
+from train.realdata.items import Item
+from train.realdata.parsing import ParsedPhoto, present_labels
 
 BACKGROUND_NAMES = frozenset({"null", "background", "bg"})
 _EIGHT = np.ones((3, 3), bool)

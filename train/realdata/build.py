@@ -2,7 +2,7 @@
 
 Output layout (docs/realdata.md):
     OUT/I_real/<id>.png, <id>.mask.png     8-bit sRGB crop, zero outside the mask; mask 0/255
-    OUT/I_real/manifest.json               {"colour_space": "srgb", "items": [...]} (train.real_sets.FolderSet)
+    OUT/I_real/manifest.json               {"colour_space": "srgb", "items": [...]} (train.data.real_sets.FolderSet)
     OUT/S_real/<id>.png, <id>.mask.png     16-bit linear grey (Rec. 709 Y) of single-colour items
     OUT/S_real/manifest.json               {"colour_space": "linear", "items": [...]}
     OUT/annotated/<photo>.<ext> + .json    the photo and its auto-parsing annotation
@@ -23,16 +23,15 @@ from PIL import Image
 from tqdm import tqdm
 
 from cloth_render.textures.colour import linear_to_srgb, srgb_to_linear
-from train import annotations
-
-from . import classify
-from .annotate import AnnotateParams, annotate
-from .ccp import CcpSource
-from .generic import GenericSource
-from .items import Item, ItemParams, extract_items, masked_crop, photo_of
-from .labels import Label
-from .parsing import ParsedPhoto, RealDataError
-from .sheets import contact_sheet, evenly_spaced
+from train.evaluation import annotations
+from train.realdata import classify
+from train.realdata.annotate import AnnotateParams, annotate
+from train.realdata.ccp import CcpSource
+from train.realdata.generic import GenericSource
+from train.realdata.items import Item, ItemParams, extract_items, masked_crop, photo_of
+from train.realdata.labels import Label
+from train.realdata.parsing import ParsedPhoto, RealDataError
+from train.realdata.sheets import contact_sheet, evenly_spaced
 
 # Rec. 709 / sRGB primaries: luminance of linear RGB.
 LUMA = np.array([0.2126, 0.7152, 0.0722])

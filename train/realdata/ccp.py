@@ -15,8 +15,8 @@ from pathlib import Path
 import numpy as np
 import scipy.io
 
-from .groups import group_of
-from .parsing import LabelMap, PairedSource, RealDataError, require
+from train.realdata.groups import group_of
+from train.realdata.parsing import LabelMap, PairedSource, RealDataError, require
 
 
 def _loadmat(path: Path, variable: str) -> np.ndarray:

@@ -30,7 +30,7 @@ import numpy as np
 import scipy.ndimage as ndi
 from scipy.optimize import minimize
 
-from .items import Item
+from train.realdata.items import Item
 
 EPS = 0.01
 

@@ -18,8 +18,8 @@ import numpy as np
 import yaml
 from PIL import Image, UnidentifiedImageError
 
-from .groups import check_group, group_of
-from .parsing import LabelMap, PairedSource, RealDataError, require
+from train.realdata.groups import check_group, group_of
+from train.realdata.parsing import LabelMap, PairedSource, RealDataError, require
 
 MAP_FILE = "label_map.yaml"
 

@@ -14,8 +14,8 @@ from dataclasses import dataclass
 import numpy as np
 import scipy.ndimage as ndi
 
-from .groups import EXCLUDE
-from .parsing import ParsedPhoto, present_labels
+from train.realdata.groups import EXCLUDE
+from train.realdata.parsing import ParsedPhoto, present_labels
 
 _EIGHT = np.ones((3, 3), bool)
 

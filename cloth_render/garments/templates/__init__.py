@@ -10,7 +10,16 @@ from __future__ import annotations
 
 from types import ModuleType
 
-from . import dress, jacket, shirt, shorts, skirt, sweater, trousers, tshirt
+from cloth_render.garments.templates import (
+    dress,
+    jacket,
+    shirt,
+    shorts,
+    skirt,
+    sweater,
+    trousers,
+    tshirt,
+)
 
 TEMPLATES: dict[str, ModuleType] = {
     m.GARMENT_TYPE: m for m in (tshirt, shirt, sweater, jacket, dress, skirt, trousers, shorts)}

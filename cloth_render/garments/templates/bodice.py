@@ -16,9 +16,17 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from ..flat import Edge, GarmentFlat, Panel, Placement, Seam, curve, mirror_panel, polyline_length
-from ..measure import BodyMeasurements
-
+from cloth_render.garments.flat import (
+    Edge,
+    GarmentFlat,
+    Panel,
+    Placement,
+    Seam,
+    curve,
+    mirror_panel,
+    polyline_length,
+)
+from cloth_render.garments.measure import BodyMeasurements
 
 NECK_BASE_CM = 1.5
 

@@ -3,9 +3,14 @@ sleeveless or with short sleeves."""
 
 from __future__ import annotations
 
-from ..flat import GarmentFlat
-from ..measure import BodyMeasurements
-from .bodice import bodice_panels, shape_for, sleeve_panels, top_seams
+from cloth_render.garments.flat import GarmentFlat
+from cloth_render.garments.measure import BodyMeasurements
+from cloth_render.garments.templates.bodice import (
+    bodice_panels,
+    shape_for,
+    sleeve_panels,
+    top_seams,
+)
 
 GARMENT_TYPE = "dress"
 FABRICS = ('cotton_jersey', 'silk', 'linen', 'cotton_poplin')  # the manifest draws from these (repeats weight)

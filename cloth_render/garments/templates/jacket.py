@@ -2,9 +2,9 @@
 
 from __future__ import annotations
 
-from ..flat import GarmentFlat
-from ..measure import BodyMeasurements
-from .bodice import build_top
+from cloth_render.garments.flat import GarmentFlat
+from cloth_render.garments.measure import BodyMeasurements
+from cloth_render.garments.templates.bodice import build_top
 
 GARMENT_TYPE = "jacket"
 FABRICS = ('wool_suiting', 'denim', 'leather', 'linen')  # the manifest draws from these (repeats weight)

@@ -2,9 +2,9 @@
 
 from __future__ import annotations
 
-from ..flat import GarmentFlat
-from ..measure import BodyMeasurements
-from .trousers import legs_flat
+from cloth_render.garments.flat import GarmentFlat
+from cloth_render.garments.measure import BodyMeasurements
+from cloth_render.garments.templates.trousers import legs_flat
 
 GARMENT_TYPE = "shorts"
 FABRICS = ('denim', 'cotton_poplin', 'linen', 'cotton_jersey')  # the manifest draws from these (repeats weight)

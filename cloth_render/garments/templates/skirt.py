@@ -9,8 +9,8 @@ from __future__ import annotations
 
 import numpy as np
 
-from ..flat import Edge, GarmentFlat, Panel, Placement, Seam, curve
-from ..measure import BodyMeasurements
+from cloth_render.garments.flat import Edge, GarmentFlat, Panel, Placement, Seam, curve
+from cloth_render.garments.measure import BodyMeasurements
 
 GARMENT_TYPE = "skirt"
 FABRICS = ('denim', 'cotton_poplin', 'wool_suiting', 'silk', 'linen')  # the manifest draws from these (repeats weight)

@@ -12,8 +12,16 @@ over the seat (without it the seat stretched past the gate in the first drapes).
 
 from __future__ import annotations
 
-from ..flat import Edge, GarmentFlat, Panel, Placement, Seam, curve, mirror_panel
-from ..measure import BodyMeasurements
+from cloth_render.garments.flat import (
+    Edge,
+    GarmentFlat,
+    Panel,
+    Placement,
+    Seam,
+    curve,
+    mirror_panel,
+)
+from cloth_render.garments.measure import BodyMeasurements
 
 GARMENT_TYPE = "trousers"
 FABRICS = ('denim', 'wool_suiting', 'cotton_poplin', 'linen')  # the manifest draws from these (repeats weight)

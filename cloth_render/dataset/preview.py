@@ -1,0 +1,214 @@
+"""`python -m cloth_render.preview DIR --out DIR/preview`: contact sheets and a dataset card.
+
+Sheets show image / albedo / shading / mask side by side, tone-mapped to sRGB
+PNG over a grey background; the card (DIR/README.md) is written from the data:
+counts, resolution, spp, histograms, disk size, render cost, versions, licences.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import sys
+from collections import Counter
+from pathlib import Path
+
+import numpy as np
+from PIL import Image
+
+from cloth_render.dataset import shards
+from cloth_render.dataset.passes import Pass
+
+BACKGROUND = 0.18   # linear grey behind transparent pixels
+SEG_COLOURS = np.array([[0, 0, 0], [230, 180, 150], [31, 119, 180], [255, 127, 14], [44, 160, 44],
+                        [214, 39, 40], [148, 103, 189], [140, 86, 75]], np.uint8)
+ASSET_LICENCES = {
+    "bodies": "Anny (MakeHuman data, CC0 1.0; Anny code Apache-2.0)",
+    "garments": "parametric flats of this project (Apache-2.0)",
+    "skin tones": "Monk Skin Tone scale (Ellis Monk / Google, CC-BY 4.0: credit it when you publish)",
+}
+
+
+def to_srgb8(linear: np.ndarray) -> np.ndarray:
+    x = np.clip(linear, 0.0, 1.0)
+    s = np.where(x <= 0.0031308, 12.92 * x, 1.055 * np.power(x, 1 / 2.4) - 0.055)
+    return (s * 255 + 0.5).astype(np.uint8)
+
+
+def tone_map(rgb: np.ndarray, alpha: np.ndarray, normalise: bool) -> np.ndarray:
+    """Exposure so the 99th percentile of the subject reaches 0.9, composited over grey."""
+    rgb = np.asarray(rgb, np.float32)
+    a = np.asarray(alpha, np.float32)[..., None]
+    if normalise:
+        fg = rgb[a[..., 0] > 0.5]
+        ref = float(np.percentile(fg.max(axis=-1), 99)) if fg.size else 1.0
+        rgb = rgb * (0.9 / max(ref, 1e-6))
+        # shading is not premultiplied: composite needs it scaled by coverage
+        return to_srgb8(rgb * a + BACKGROUND * (1 - a))
+    return to_srgb8(rgb + BACKGROUND * (1 - a))
+
+
+def panel(sample: shards.Sample) -> np.ndarray:
+    p = sample.passes
+    a = p[Pass.ALPHA]
+    tiles = [tone_map(p[Pass.IMAGE], a, normalise=True),
+             tone_map(p[Pass.ALBEDO], a, normalise=False),
+             tone_map(p[Pass.SHADING], a, normalise=True)]
+    if Pass.SEGMENTATION in p:
+        tiles.append(SEG_COLOURS[np.minimum(p[Pass.SEGMENTATION], len(SEG_COLOURS) - 1)])
+    return np.concatenate(tiles, axis=1)
+
+
+def contact_sheet(samples: list[shards.Sample], tile: int = 160) -> Image.Image:
+    rows = []
+    for s in samples:
+        img = Image.fromarray(panel(s))
+        h = tile
+        w = int(img.width * tile / img.height)
+        rows.append(np.asarray(img.resize((w, h), Image.BILINEAR)))
+    width = max(r.shape[1] for r in rows)
+    rows = [np.pad(r, ((0, 2), (0, width - r.shape[1]), (0, 0)), constant_values=255) for r in rows]
+    return Image.fromarray(np.concatenate(rows, axis=0))
+
+
+def pick(root: Path, count: int, seed: int = 0) -> list[shards.Sample]:
+    index = shards.load_index(root)
+    keys = [(name, k) for name, e in sorted(index["shards"].items()) for k in e["keys"]]
+    rng = np.random.default_rng(seed)
+    chosen = set(map(tuple, rng.permutation(np.array(keys, dtype=object))[:count].tolist())) if keys else set()
+    out = []
+    for name in sorted({n for n, _ in chosen}):
+        for s in shards.read_shard(root / "shards" / name):
+            if (name, s.key) in chosen:
+                out.append(s)
+    return out
+
+
+def collect_stats(root: Path) -> dict:
+    index = shards.load_index(root)
+    st = {"garment_type": Counter(), "texture": Counter(), "pose": Counter(), "lights": Counter(),
+          "seconds_cycles": [], "resolution": Counter(), "spp": Counter(), "versions": {}}
+    for name in sorted(index["shards"]):
+        for key, members in shards.iter_shard(root / "shards" / name):
+            meta = json.loads(members[f"{key}.json"])
+            spec = meta["spec"]
+            for g in spec["drape"]["outfit"]["garments"]:
+                st["garment_type"][g["garment_type"]] += 1
+            for garment in spec["variant"]["textures"]:
+                for c in garment:
+                    st["texture"][c["texture_id"]] += 1
+            st["pose"][spec["drape"]["pose"]["name"]] += 1
+            st["lights"][len(spec["variant"]["lighting"]["points"])] += 1
+            st["resolution"][spec["render"].get("resolution")] += 1
+            st["spp"][spec["render"].get("samples")] += 1
+            st["seconds_cycles"].append(meta.get("seconds", {}).get("cycles", float("nan")))
+            st["versions"] = meta.get("versions", {})
+    st["index"] = index
+    return st
+
+
+def texture_families(ids: Counter) -> tuple[Counter, dict]:
+    """Texture-family histogram and licences of the textures used (from the texture manifest)."""
+    fam, lic = Counter(), Counter()
+    try:
+        from cloth_render.textures import load_library
+
+        lib = load_library()
+        for tid, c in ids.items():
+            try:
+                e = lib.by_id(tid)
+                fam[e.family] += c
+                lic[e.licence] += c
+            except KeyError:
+                fam["(not in manifest)"] += c
+    except Exception as exc:  # the card must still be written without the manifest
+        fam["(manifest unavailable: %s)" % type(exc).__name__] += sum(ids.values())
+    return fam, dict(lic)
+
+
+def bar_plot(counter: Counter, title: str, path: Path) -> None:
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    items = sorted(counter.items(), key=lambda kv: (-kv[1], str(kv[0])))[:40]
+    fig, ax = plt.subplots(figsize=(max(4, 0.35 * len(items) + 2), 3))
+    ax.bar([str(k) for k, _ in items], [v for _, v in items], color="#4c72b0")
+    ax.set_title(title)
+    ax.tick_params(axis="x", rotation=70, labelsize=7)
+    fig.tight_layout()
+    fig.savefig(path, dpi=90)
+    plt.close(fig)
+
+
+def dataset_card(root: Path, out: Path) -> Path:
+    st = collect_stats(root)
+    index = st["index"]
+    families, licences = texture_families(st["texture"])
+    plots = {"garment_types.png": (st["garment_type"], "garment types"),
+             "texture_families.png": (families, "texture families"),
+             "poses.png": (st["pose"], "poses"),
+             "light_counts.png": (st["lights"], "point lights per image")}
+    for name, (counter, title) in plots.items():
+        bar_plot(counter, title, out / name)
+    size = sum(p.stat().st_size for p in shards.shard_paths(root))
+    secs = np.asarray(st["seconds_cycles"], float)
+    secs = secs[np.isfinite(secs)]
+    shard_secs = Counter()
+    for e in index["shards"].values():
+        shard_secs.update(e.get("seconds", {}))
+    sim = shard_secs.pop("drape_sim", 0.0)   # runs in the worker's side process, not inside its time
+    worker = shard_secs
+    n = index.get("n_samples", 0)
+    rel = out.relative_to(root) if out.is_relative_to(root) else out
+    lines = [
+        f"# Dataset card: {root.name}", "",
+        f"- samples: **{n}** in {index.get('n_shards', 0)} shards; rejected: {index.get('n_rejected', 0)}",
+        f"- resolution: {', '.join(f'{k}²' for k in st['resolution'])}; samples per pixel: "
+        f"{', '.join(str(k) for k in st['spp'])}",
+        f"- disk size: {size / 2 ** 20:.1f} MiB ({size / max(n, 1) / 2 ** 10:.0f} KiB per sample)",
+        f"- render cost: Cycles {secs.mean() if secs.size else float('nan'):.2f} s per image (mean); "
+        f"worker time per image: {sum(worker.values()) / max(n, 1):.2f} s "
+        f"({', '.join(f'{k} {v / max(n, 1):.2f}' for k, v in worker.most_common())}); "
+        f"cloth simulation beside it: {sim / max(n, 1):.2f} s per image",
+        f"- garment types: {len(st['garment_type'])}; textures used: {len(st['texture'])} "
+        f"from {len(families)} families; poses: {len(st['pose'])}",
+        "- software: " + ", ".join(f"{k} {v}" for k, v in sorted(st["versions"].items())), "",
+        "## Licences of the assets used", "",
+        *(f"- {k}: {v}" for k, v in ASSET_LICENCES.items()),
+        *(f"- textures: {lic} ({c} uses)" for lic, c in sorted(licences.items())), "",
+        "## Histograms", "",
+        *(f"![{t}]({rel / name})" for name, (_, t) in plots.items()), "",
+        "## Contact sheet", "", f"![samples]({rel / 'contact_sheet.png'})", "",
+        "Columns: image (tone-mapped), albedo, shading (normalised), segmentation "
+        "(skin, garments by layer).", "",
+    ]
+    card = root / "README.md"
+    card.write_text("\n".join(lines))
+    return card
+
+
+def main(argv=None) -> int:
+    ap = argparse.ArgumentParser(prog="python -m cloth_render.preview",
+                                 description="Contact sheets and a dataset card (DIR/README.md) for a generated dataset.")
+    ap.add_argument("dir", type=Path)
+    ap.add_argument("--out", type=Path, default=None, help="where PNGs go (default: DIR/preview)")
+    ap.add_argument("--count", type=int, default=12, help="samples on the contact sheet")
+    ap.add_argument("--seed", type=int, default=0, help="which samples are picked")
+    args = ap.parse_args(argv)
+    out = args.out or args.dir / "preview"
+    if not (args.dir / "index.json").exists():
+        print(f"error: {args.dir}: no index.json; is this a cloth_render output directory?", file=sys.stderr)
+        return 2
+    out.mkdir(parents=True, exist_ok=True)
+    samples = pick(args.dir, args.count, args.seed)
+    if samples:
+        contact_sheet(samples).save(out / "contact_sheet.png")
+    card = dataset_card(args.dir, out)
+    print(f"wrote {out / 'contact_sheet.png'} ({len(samples)} samples) and {card}")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

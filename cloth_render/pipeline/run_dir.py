@@ -1,0 +1,199 @@
+"""The output directory of a run: identity, staged samples, shard packing, event log.
+
+Resume works at sample granularity: a finished sample is staged as its own
+small tar (atomic rename), a rejected one as a JSON marker. A shard is packed
+once every index it covers is staged or rejected; then its staging files go.
+Only the coordinator writes index.json, so workers never race on it.
+"""
+
+from __future__ import annotations
+
+import json
+import os
+import platform
+import shutil
+import time
+from dataclasses import dataclass
+from pathlib import Path
+
+import yaml
+
+from cloth_render.config import RunConfig
+from cloth_render.dataset import shards
+from cloth_render.sample.seeding import sample_key
+
+RUN_VERSION = 1
+
+
+class RunDirError(ValueError):
+    pass
+
+
+def software_versions() -> dict:
+    out = {"python": platform.python_version(), "cloth_render": _version("cloth-intrinsics")}
+    for pkg in ("bpy", "numpy", "OpenEXR", "anny", "torch"):
+        out[pkg] = _version(pkg)
+    return out
+
+
+def _version(pkg: str) -> str:
+    import importlib.metadata as md
+
+    try:
+        return md.version(pkg)
+    except md.PackageNotFoundError:
+        return "not installed"
+
+
+@dataclass
+class RunDir:
+    root: Path
+    cfg: RunConfig
+
+    @property
+    def run_id(self) -> str:
+        return self.cfg.content_hash()
+
+    # ---------------------------------------------------------------- identity
+    def open(self, replace: bool = False) -> bool:
+        """Create or reopen the run directory; returns True when resuming.
+
+        A directory holding another run's data is refused (its files are never
+        overwritten); with replace=True it is moved aside to <root>.old-<time>.
+        """
+        run_json = self.root / "run.json"
+        if self.root.exists() and any(self.root.iterdir()):
+            other = None
+            if run_json.exists():
+                try:
+                    other = json.loads(run_json.read_text()).get("run_id")
+                except json.JSONDecodeError:
+                    other = "unreadable"
+            if other == self.run_id:
+                self._make_dirs()
+                return True
+            what = f"run {other}" if other else "files that are not a cloth_render run"
+            if not replace:
+                raise RunDirError(
+                    f"{self.root}: output directory holds {what}, not this config's run {self.run_id}; "
+                    f"choose another --out, or pass --replace to move the old data aside")
+            aside = self.root.with_name(f"{self.root.name}.old-{time.strftime('%Y%m%d-%H%M%S')}")
+            self.root.rename(aside)
+        self._make_dirs()
+        info = {"version": RUN_VERSION, "run_id": self.run_id, "seed": self.cfg.run.seed,
+                "created": time.strftime("%Y-%m-%dT%H:%M:%S%z"), "software": software_versions()}
+        shards.atomic_write_bytes(run_json, json.dumps(info, indent=1).encode())
+        shards.atomic_write_bytes(self.root / "config.yaml",
+                                  yaml.safe_dump(self.cfg.to_dict(), sort_keys=False).encode())
+        return False
+
+    def _make_dirs(self) -> None:
+        for sub in ("shards", "staging", "log"):
+            (self.root / sub).mkdir(parents=True, exist_ok=True)
+
+    # ---------------------------------------------------------------- planning
+    def n_shards(self, n: int) -> int:
+        s = self.cfg.run.shard_size
+        return (n + s - 1) // s
+
+    def shard_indices(self, shard_id: int, n: int) -> range:
+        s = self.cfg.run.shard_size
+        return range(shard_id * s, min((shard_id + 1) * s, n))
+
+    def shard_path(self, shard_id: int) -> Path:
+        return self.root / "shards" / shards.SHARD_PATTERN.format(shard_id)
+
+    def staged_path(self, index: int) -> Path:
+        return self.root / "staging" / f"{sample_key(self.run_id, index)}.tar"
+
+    def rejected_path(self, index: int) -> Path:
+        return self.root / "staging" / f"{sample_key(self.run_id, index)}.rejected.json"
+
+    def is_done(self, index: int) -> bool:
+        return self.staged_path(index).exists() or self.rejected_path(index).exists()
+
+    # ------------------------------------------------------------------ staging
+    def stage(self, index: int, members: dict[str, bytes]) -> None:
+        shards.write_shard(self.staged_path(index), [members])
+
+    def reject(self, index: int, reason: str, detail: dict | None = None) -> None:
+        rec = {"index": index, "key": sample_key(self.run_id, index), "reason": reason, **(detail or {})}
+        shards.atomic_write_bytes(self.rejected_path(index), json.dumps(rec).encode())
+
+    def pack(self, shard_id: int, n: int) -> dict:
+        """Pack a shard whose indices are all staged or rejected; returns its index entry."""
+        samples, keys, rejected = [], [], []
+        for i in self.shard_indices(shard_id, n):
+            if self.staged_path(i).exists():
+                for key, members in shards.iter_shard(self.staged_path(i)):
+                    keys.append(key)
+                    samples.append(members)
+            elif self.rejected_path(i).exists():
+                rejected.append(json.loads(self.rejected_path(i).read_text()))
+            else:
+                raise RunDirError(f"shard {shard_id}: sample {i} is neither staged nor rejected")
+        path = self.shard_path(shard_id)
+        digest = shards.write_shard(path, samples)
+        entry = shards.shard_entry(path.name, digest, samples, keys)
+        entry["rejected"] = rejected
+        entry["indices"] = [self.shard_indices(shard_id, n).start, self.shard_indices(shard_id, n).stop]
+        return entry
+
+    def clear_staging(self, shard_id: int, n: int) -> None:
+        for i in self.shard_indices(shard_id, n):
+            self.staged_path(i).unlink(missing_ok=True)
+            self.rejected_path(i).unlink(missing_ok=True)
+
+    # ------------------------------------------------------------------- index
+    def published_shards(self, n: int) -> set[int]:
+        """Shards present on disk and complete for this n (index entries repaired if missing)."""
+        index = shards.load_index(self.root)
+        done = set()
+        changed = False
+        for sid in range(self.n_shards(n)):
+            path = self.shard_path(sid)
+            if not path.exists():
+                continue
+            entry = index["shards"].get(path.name)
+            want = list(self.shard_indices(sid, n))
+            if entry is None:  # coordinator died between rename and index update
+                keys, samples = [], []
+                for key, members in shards.iter_shard(path):
+                    keys.append(key)
+                    samples.append(members)
+                entry = shards.shard_entry(path.name, shards.sha256(path.read_bytes()), samples, keys)
+                entry["rejected"] = []
+                entry["indices"] = [want[0], want[-1] + 1]
+                index["shards"][path.name] = entry
+                changed = True
+            if entry.get("indices") == [want[0], want[-1] + 1]:
+                done.add(sid)
+        if changed:
+            shards.save_index(self.root, index)
+        return done
+
+    def publish(self, entry: dict) -> None:
+        index = shards.load_index(self.root)
+        index["run_id"] = self.run_id
+        index["shards"][entry["name"]] = entry
+        index["n_rejected"] = sum(len(s.get("rejected", [])) for s in index["shards"].values())
+        shards.save_index(self.root, index)
+
+    # -------------------------------------------------------------------- log
+    def log(self, event: str, **fields) -> None:
+        rec = {"t": round(time.time(), 3), "event": event, "pid": os.getpid(), **fields}
+        try:
+            with open(self.root / "log" / "events.jsonl", "a") as f:
+                f.write(json.dumps(rec, default=str) + "\n")
+        except OSError:
+            pass  # the log is advisory; a full disk must not turn a clean stop into a crash
+
+    def disk_usage(self) -> int:
+        return sum(p.stat().st_size for p in (self.root / "shards").glob("*.tar"))
+
+    def remove_stale_temps(self) -> None:
+        """Temporary files left by a killed process (never visible as shards)."""
+        for sub in ("shards", "staging"):
+            for p in (self.root / sub).glob(".*.tmp-*"):
+                p.unlink(missing_ok=True)
+        shutil.rmtree(self.root / "staging" / ".partial", ignore_errors=True)

@@ -1,0 +1,93 @@
+"""Spec + drape + body -> the declarative scene and its per-render variant (pure)."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from cloth_render.dataset.passes import SEG_FIRST_GARMENT, SEG_SKIN
+from cloth_render.sample import camera as cam
+from cloth_render.sample.scene_desc import (
+    CameraDesc,
+    Material,
+    MeshDesc,
+    SceneDesc,
+    Variant,
+)
+from cloth_render.sample.spec import DrapeSpec, VariantSpec
+from cloth_render.textures import TextureLibrary, uv_transform
+
+BODY = "body"
+# Skin and cloth are matte; Oren-Nayar roughness keeps them diffuse-only (the identity holds).
+SKIN_ROUGHNESS = 0.5
+CLOTH_ROUGHNESS = 0.8
+
+
+def garment_name(i: int) -> str:
+    return f"garment{i}"
+
+
+@dataclass
+class DrapedScene:
+    """The geometry of one drape, ready to build once and render many times."""
+    desc: SceneDesc
+    centre_garments: np.ndarray
+    radius_garments: float
+    centre_body: np.ndarray
+    radius_body: float
+
+
+def bounding_sphere(points: np.ndarray) -> tuple[np.ndarray, float]:
+    """Centre of the axis-aligned box and the radius enclosing every point (cheap, tight enough)."""
+    lo, hi = points.min(axis=0), points.max(axis=0)
+    centre = (lo + hi) / 2
+    return centre, float(np.linalg.norm(points - centre, axis=1).max())
+
+
+def build_scene(body_vertices: np.ndarray, body_faces: np.ndarray, body_uv: np.ndarray,
+                garments: list) -> DrapedScene:
+    """body_uv: (M, 3, 2) per corner; garments: DrapedGarment objects (docs/CONTRACTS.md)."""
+    meshes = [MeshDesc(BODY, np.asarray(body_vertices, np.float32), np.asarray(body_faces, np.int32),
+                       SEG_SKIN, uv=np.asarray(body_uv, np.float32))]
+    for i, g in enumerate(garments):
+        meshes.append(MeshDesc(garment_name(i), np.asarray(g.vertices, np.float32), np.asarray(g.faces, np.int32),
+                               SEG_FIRST_GARMENT + i, uv=np.asarray(g.uv, np.float32),
+                               material_index=np.asarray(g.panel_group, np.int32)))
+    cloth = np.concatenate([m.vertices for m in meshes[1:]]) if garments else meshes[0].vertices
+    cg, rg = bounding_sphere(cloth)
+    cb, rb = bounding_sphere(meshes[0].vertices)
+    return DrapedScene(SceneDesc(meshes), cg, rg, cb, rb)
+
+
+def variant(drape: DrapeSpec, v: VariantSpec, scene: DrapedScene, textures: TextureLibrary,
+            resolution: int) -> tuple[Variant, dict]:
+    """The Variant for Blender plus the realised values (camera pose) for the sample JSON."""
+    mats: dict[str, tuple[Material, ...]] = {
+        BODY: (Material("skin", tuple(drape.body.skin_albedo), roughness=SKIN_ROUGHNESS),)}
+    for gi, choices in enumerate(v.textures):
+        name = garment_name(gi)
+        mesh = next(m for m in scene.desc.meshes if m.name == name)
+        n_groups = int(mesh.material_index.max()) + 1 if len(mesh.faces) else 1
+        if len(choices) < n_groups:
+            raise ValueError(f"{name}: {n_groups} panel groups but only {len(choices)} texture choices")
+        group_mats = []
+        for k in range(n_groups):
+            c = choices[k]
+            entry = textures.by_id(c.texture_id)
+            m = np.asarray(uv_transform(c, entry), float)
+            group_mats.append(Material(f"{c.texture_id}", texture=str(entry.path), colour_space=entry.colour_space,
+                                       uv_transform=tuple(tuple(float(x) for x in row) for row in m),
+                                       roughness=CLOTH_ROUGHNESS))
+        mats[name] = tuple(group_mats)
+    if v.camera.framing == "body":
+        centre, radius = scene.centre_body, scene.radius_body
+    else:
+        centre, radius = scene.centre_garments, scene.radius_garments
+    eye, rot = cam.place(v.camera, centre, radius)
+    camera = CameraDesc(tuple(float(x) for x in eye), tuple(tuple(float(x) for x in r) for r in rot),
+                        v.camera.focal_mm)
+    realised = {"camera_location": list(camera.location), "camera_rotation": [list(r) for r in camera.rotation],
+                "subject_centre": [float(x) for x in centre], "subject_radius": radius,
+                "resolution": resolution}
+    return Variant(mats, v.lighting, tuple(float(x) for x in centre), camera, v.render_seed), realised

@@ -1,0 +1,170 @@
+"""SampleSpec: every random choice of one sample, as plain data, from (config, seed, index).
+
+Sample i belongs to drape group i // renders_per_drape. The group's drape
+(body, pose, outfit) is drawn from hash(run seed, "drape", group, attempt); the
+sample's variant (textures, lights, camera, render seed) from
+hash(run seed, "variant", i, attempt). Nothing here touches Blender, so specs can
+be drawn, diffed and tested anywhere; the worker only realises them.
+"""
+
+from __future__ import annotations
+
+import hashlib
+import json
+from dataclasses import dataclass
+from typing import Any
+
+from cloth_render.avatars.body import BodyRanges, BodySpec, draw_body, load_body_ranges
+from cloth_render.avatars.poses import PoseLibrary, PoseSpec, load_pose_library
+from cloth_render.config import RunConfig
+from cloth_render.garments.catalogue import Catalogue, draw_outfit, load_catalogue
+from cloth_render.garments.spec import OutfitSpec
+from cloth_render.sample import seeding
+from cloth_render.sample.camera import CameraSpec, draw_camera
+from cloth_render.sample.lighting import LightingSpec, draw_lighting
+from cloth_render.sample.seeding import sample_key
+from cloth_render.textures import (
+    TextureChoice,
+    TextureLibrary,
+    draw_choice,
+    load_library,
+)
+
+
+@dataclass(frozen=True)
+class Libraries:
+    """Everything specs are drawn from; loaded once per process."""
+    bodies: BodyRanges
+    poses: PoseLibrary
+    garments: Catalogue
+    textures: TextureLibrary
+
+    @staticmethod
+    def load(cfg: RunConfig) -> "Libraries":
+        r = cfg.resolve
+        return Libraries(
+            bodies=load_body_ranges(r(cfg.avatar.bodies), r(cfg.avatar.skin_tones)),
+            poses=load_pose_library(r(cfg.avatar.poses)),
+            garments=load_catalogue(r(cfg.garments.manifest), r(cfg.garments.fabrics), cfg.garments.types),
+            textures=load_library(r(cfg.textures.manifest)),
+        )
+
+
+@dataclass(frozen=True)
+class DrapeSpec:
+    group: int
+    attempt: int
+    seed: int
+    body: BodySpec
+    pose: PoseSpec
+    outfit: OutfitSpec
+
+    def to_dict(self) -> dict[str, Any]:
+        return {"group": self.group, "attempt": self.attempt, "seed": self.seed,
+                "body": self.body.to_dict(), "pose": self.pose.to_dict(), "outfit": self.outfit.to_dict()}
+
+    @staticmethod
+    def from_dict(d: dict) -> "DrapeSpec":
+        return DrapeSpec(d["group"], d["attempt"], d["seed"], BodySpec.from_dict(d["body"]),
+                         PoseSpec.from_dict(d["pose"]), OutfitSpec.from_dict(d["outfit"]))
+
+
+@dataclass(frozen=True)
+class VariantSpec:
+    index: int
+    attempt: int
+    seed: int
+    # textures[g][k]: garment g of the outfit, panel group k of that garment
+    textures: tuple[tuple[TextureChoice, ...], ...]
+    lighting: LightingSpec
+    camera: CameraSpec
+    render_seed: int
+
+    def to_dict(self) -> dict[str, Any]:
+        return {"index": self.index, "attempt": self.attempt, "seed": self.seed,
+                "textures": [[c.to_dict() for c in g] for g in self.textures],
+                "lighting": self.lighting.to_dict(), "camera": self.camera.to_dict(),
+                "render_seed": self.render_seed}
+
+    @staticmethod
+    def from_dict(d: dict) -> "VariantSpec":
+        tex = tuple(tuple(TextureChoice.from_dict(c) for c in g) for g in d["textures"])
+        return VariantSpec(d["index"], d["attempt"], d["seed"], tex, LightingSpec.from_dict(d["lighting"]),
+                           CameraSpec.from_dict(d["camera"]), d["render_seed"])
+
+
+@dataclass(frozen=True)
+class SampleSpec:
+    key: str
+    run_id: str
+    drape: DrapeSpec
+    variant: VariantSpec
+    render: dict            # the render settings that made the pixels
+
+    def to_dict(self) -> dict[str, Any]:
+        return {"key": self.key, "run_id": self.run_id, "drape": self.drape.to_dict(),
+                "variant": self.variant.to_dict(), "render": self.render}
+
+    @staticmethod
+    def from_dict(d: dict) -> "SampleSpec":
+        return SampleSpec(d["key"], d["run_id"], DrapeSpec.from_dict(d["drape"]),
+                          VariantSpec.from_dict(d["variant"]), d["render"])
+
+
+def group_of(cfg: RunConfig, index: int) -> int:
+    return index // cfg.run.renders_per_drape
+
+
+def draw_drape(cfg: RunConfig, libs: Libraries, group: int, attempt: int = 0) -> DrapeSpec:
+    seed = seeding.derive_seed(cfg.run.seed, "drape", group, attempt)
+    body = draw_body(seeding.rng(seed, "body"), libs.bodies)
+    # Self-intersecting poses are repaired (limb eased towards rest) or redrawn, deterministically.
+    from cloth_render.avatars.fit import (
+        draw_fitting_pose,  # needs Anny + warp: loaded by workers only
+    )
+
+    pose, _ = draw_fitting_pose(seeding.rng(seed, "pose"), body, libs.poses)
+    outfit = draw_outfit(seeding.rng(seed, "outfit"), libs.garments)
+    return DrapeSpec(group, attempt, seed, body, pose, outfit)
+
+
+def draw_variant(cfg: RunConfig, libs: Libraries, index: int, drape: DrapeSpec,
+                 panel_groups: tuple[int, ...], attempt: int = 0) -> VariantSpec:
+    """panel_groups[g]: texture groups of garment g (from its flats; known once draped)."""
+    if len(panel_groups) != len(drape.outfit.garments):
+        raise ValueError(f"{len(panel_groups)} panel-group counts for {len(drape.outfit.garments)} garments")
+    seed = seeding.derive_seed(cfg.run.seed, "variant", index, attempt)
+    tcfg = cfg.textures
+    g = seeding.rng(seed, "textures")
+    textures = []
+    for n_groups in panel_groups:
+        single = bool(g.random() < tcfg.single_colour_fraction)
+        textures.append(tuple(
+            draw_choice(g, libs.textures, single_colour=single, scale_range=tcfg.scale,
+                        rotation_range=tcfg.rotation_deg)
+            for _ in range(n_groups)))
+    return VariantSpec(
+        index=index, attempt=attempt, seed=seed, textures=tuple(textures),
+        lighting=draw_lighting(seeding.rng(seed, "lighting"), cfg.lighting),
+        camera=draw_camera(seeding.rng(seed, "camera"), cfg.camera),
+        render_seed=seeding.derive_seed(seed, "cycles") % (2 ** 31),
+    )
+
+
+def render_settings(cfg: RunConfig) -> dict:
+    r = cfg.render
+    return {"resolution": r.resolution, "samples": r.samples, "device": r.device,
+            "max_bounces": r.max_bounces, "diffuse_bounces": r.diffuse_bounces,
+            "pixel_filter_width": r.pixel_filter_width, "precision": r.precision,
+            "compression": r.compression, "adaptive_sampling": r.adaptive_sampling}
+
+
+def draw_sample(cfg: RunConfig, libs: Libraries, run_id: str, index: int, panel_groups: tuple[int, ...],
+                drape_attempt: int = 0, variant_attempt: int = 0) -> SampleSpec:
+    drape = draw_drape(cfg, libs, group_of(cfg, index), drape_attempt)
+    variant = draw_variant(cfg, libs, index, drape, panel_groups, variant_attempt)
+    return SampleSpec(sample_key(run_id, index), run_id, drape, variant, render_settings(cfg))
+
+
+def spec_hash(d: dict) -> str:
+    return hashlib.sha256(json.dumps(d, sort_keys=True).encode()).hexdigest()

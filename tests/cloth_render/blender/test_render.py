@@ -1,0 +1,165 @@
+"""Tiny renders with analytic answers (Kubric style)."""
+
+import math
+
+import numpy as np
+import pytest
+
+bpy = pytest.importorskip("bpy")
+
+from cloth_render.blender.scene import BlenderScene  # noqa: E402
+from cloth_render.config import RenderSection  # noqa: E402
+from cloth_render.dataset import intrinsics  # noqa: E402
+from cloth_render.dataset.passes import DEFAULT_PASSES, Pass  # noqa: E402
+from cloth_render.sample import camera as cam  # noqa: E402
+from cloth_render.sample.lighting import LightingSpec, PointLight  # noqa: E402
+from cloth_render.sample.scene_desc import (  # noqa: E402
+    CameraDesc,
+    Material,
+    MeshDesc,
+    SceneDesc,
+    Variant,
+)
+
+pytestmark = pytest.mark.blender
+RES = 64
+
+
+def plane(name="plane", size=4.0, z=0.0, up=True, label=2):
+    h = size / 2
+    v = np.array([[-h, -h, z], [h, -h, z], [h, h, z], [-h, h, z]], np.float32)
+    f = np.array([[0, 1, 2], [0, 2, 3]] if up else [[0, 2, 1], [0, 3, 2]], np.int32)
+    uv = v[f][..., :2].copy()
+    return MeshDesc(name, v, f, label, uv=uv, smooth=False)
+
+
+def sphere(centre, radius, label=3, n=48):
+    import trimesh
+
+    s = trimesh.creation.uv_sphere(radius=radius, count=[n, n])
+    return MeshDesc("sphere", (s.vertices + centre).astype(np.float32), s.faces.astype(np.int32), label)
+
+
+def top_down(scale=4.0):
+    return CameraDesc((0.0, 0.0, 5.0), tuple(map(tuple, np.eye(3))), ortho_scale=scale)
+
+
+def render(meshes, lighting, camera, mats=None, samples=16, passes=DEFAULT_PASSES, seed=0):
+    cfg = RenderSection(resolution=RES, samples=samples, max_bounces=2, diffuse_bounces=2)
+    scene = BlenderScene(SceneDesc(meshes), cfg, passes)
+    mats = mats or {m.name: (Material("grey", (0.5, 0.5, 0.5)),) for m in meshes}
+    scene.apply(Variant(mats, lighting, (0.0, 0.0, 0.0), camera, seed))
+    out = scene.render()
+    scene.close()
+    return out
+
+
+def pixel_grid(scale=4.0):
+    xs = (np.arange(RES) + 0.5) / RES * scale - scale / 2
+    return np.meshgrid(xs, -xs)  # row 0 at the top = +y
+
+
+def test_lambertian_plane_under_one_point_light():
+    light = (0.3, -0.2, 1.0)
+    power = 100.0
+    lighting = LightingSpec(0.0, 0.0, 0.0, (PointLight(light, power, 0.0, 0.0),))
+    out = render([plane()], lighting, top_down())
+    shading = out.passes[Pass.SHADING]
+    x, y = pixel_grid()
+    r2 = (x - light[0]) ** 2 + (y - light[1]) ** 2 + light[2] ** 2
+    expected = power / (4 * math.pi ** 2) * (light[2] / np.sqrt(r2)) / r2
+    ratio = shading[..., 0] / expected
+    # Interior pixels: the pixel filter averages a smooth function, so a ~1 % spread is expected.
+    inner = ratio[4:-4, 4:-4]
+    assert abs(np.median(inner) - 1.0) < 0.01
+    assert np.abs(inner - 1.0).max() < 0.03
+    np.testing.assert_allclose(shading[..., 0], shading[..., 2], rtol=1e-5)  # white light
+    np.testing.assert_allclose(out.passes[Pass.ALBEDO][4:-4, 4:-4], 0.5, rtol=1e-5)
+
+
+def test_hemisphere_light_lights_up_facing_plane_fully_and_down_facing_by_ground_fraction():
+    lighting = LightingSpec(0.8, 0.25, 0.0, ())
+    up = render([plane()], lighting, top_down(), samples=64)
+    assert abs(float(up.passes[Pass.SHADING][8:-8, 8:-8].mean()) - 0.8) < 0.8 * 0.03
+    below = CameraDesc((0.0, 0.0, -5.0), tuple(map(tuple, np.diag([1.0, -1.0, -1.0]))), ortho_scale=4.0)
+    down = render([plane(up=False)], lighting, below, samples=64)
+    assert abs(float(down.passes[Pass.SHADING][8:-8, 8:-8].mean()) - 0.2) < 0.2 * 0.05
+
+
+def test_depth_normals_segmentation_and_projection_of_a_sphere():
+    centre = np.array([0.3, 0.0, 0.2])
+    radius = 0.4
+    spec = cam.CameraSpec(azimuth_deg=20.0, elevation_deg=10.0, focal_mm=50.0, fill=0.5, framing="body")
+    eye, rot = cam.place(spec, np.zeros(3), 1.0)
+    camera = CameraDesc(tuple(eye), tuple(map(tuple, rot)), spec.focal_mm)
+    lighting = LightingSpec(0.5, 0.0, 0.0, ())
+    out = render([sphere(centre, radius)], lighting, camera, samples=4)
+    seg, depth, alpha = out.passes[Pass.SEGMENTATION], out.passes[Pass.DEPTH], out.passes[Pass.ALPHA]
+    assert seg.dtype == np.uint8 and set(np.unique(seg)) == {0, 3}
+    assert (depth[alpha == 0] == 0).all()
+    # the sphere's centre projects where the silhouette's centroid is
+    xy, _ = cam.project(centre[None], eye, rot, spec.focal_mm, RES)
+    px, py = xy[0]
+    rows, cols = np.nonzero(seg == 3)
+    assert abs(cols.mean() + 0.5 - px) < 1.0 and abs(rows.mean() + 0.5 - py) < 1.0
+    # planar depth of the front surface at the centre pixel, from a ray-sphere intersection
+    r, c = int(py), int(px)
+    f_px = spec.focal_mm / cam.SENSOR_MM * RES
+    d_cam = np.array([(c + 0.5 - RES / 2) / f_px, -(r + 0.5 - RES / 2) / f_px, -1.0])
+    d = rot @ (d_cam / np.linalg.norm(d_cam))
+    oc = eye - centre
+    t = -(oc @ d) - math.sqrt((oc @ d) ** 2 - (oc @ oc - radius ** 2))
+    hit = eye + t * d
+    planar = -((hit - eye) @ rot)[2]
+    assert abs(depth[r, c] - planar) < 2e-3
+    n = out.passes[Pass.NORMAL][r, c]
+    np.testing.assert_allclose(n, (hit - centre) / radius, atol=0.03)
+
+
+def test_identity_holds_with_texture_many_lights_and_bounces(tmp_path):
+    from PIL import Image
+
+    rng = np.random.default_rng(0)
+    tex = (rng.uniform(0.1, 0.9, (16, 16, 3)) * 255).astype(np.uint8)
+    Image.fromarray(tex).save(tmp_path / "t.png")
+    lights = tuple(PointLight(tuple(rng.uniform(-1, 1, 2)) + (float(rng.uniform(0.5, 2)),),
+                              50.0, 0.1, 5000.0) for _ in range(5))
+    lighting = LightingSpec(0.3, 0.1, 6500.0, lights)
+    mats = {"plane": (Material("t", texture=str(tmp_path / "t.png"),
+                               uv_transform=((2.0, 0.0, 0.1), (0.0, 2.0, 0.0), (0, 0, 1))),),
+            "sphere": (Material("red", (0.7, 0.1, 0.1), roughness=0.6),)}
+    out = render([plane(), sphere(np.array([0, 0, 0.5]), 0.4)], lighting, top_down(), mats, samples=8)
+    p = out.passes
+    for k in (Pass.IMAGE, Pass.ALBEDO, Pass.SHADING, Pass.NORMAL):
+        assert p[k].shape == (RES, RES, 3) and p[k].dtype == np.float32
+    assert p[Pass.ALPHA].shape == (RES, RES) and p[Pass.DEPTH].dtype == np.float32
+    rep = intrinsics.check(p[Pass.IMAGE], p[Pass.ALBEDO], p[Pass.SHADING], p[Pass.ALPHA], rtol=1e-4)
+    assert rep.ok and rep.n_foreground == RES * RES, rep.reason()
+    # the sphere bounces red light onto the plane: shading is tinted, so it must stay RGB
+    s = p[Pass.SHADING]
+    assert (s[..., 0] / np.maximum(s[..., 2], 1e-6)).max() > 1.05
+
+
+def test_same_seed_same_pixels_new_seed_new_noise():
+    lighting = LightingSpec(0.5, 0.1, 0.0, (PointLight((0.5, 0.5, 1.0), 80.0, 0.3, 0.0),))
+    scene = [plane(), sphere(np.array([0, 0, 0.5]), 0.4)]
+    a = render(scene, lighting, top_down(), samples=4, seed=1).passes[Pass.IMAGE]
+    b = render(scene, lighting, top_down(), samples=4, seed=1).passes[Pass.IMAGE]
+    c = render(scene, lighting, top_down(), samples=4, seed=2).passes[Pass.IMAGE]
+    np.testing.assert_array_equal(a, b)
+    assert np.abs(a - c).max() > 0
+
+
+def test_gpu_device_without_a_gpu_is_one_clear_error():
+    from cloth_render.blender.render import RenderError
+
+    cfg = RenderSection(resolution=RES, samples=1, device="CUDA")
+    try:
+        import subprocess
+        has_gpu = subprocess.run(["nvidia-smi"], capture_output=True).returncode == 0
+    except FileNotFoundError:
+        has_gpu = False
+    if has_gpu:
+        pytest.skip("this machine has a GPU: the error path cannot be reached")
+    with pytest.raises(RenderError, match="render.device: CUDA selected but no CUDA device found"):
+        BlenderScene(SceneDesc([plane()]), cfg, DEFAULT_PASSES)

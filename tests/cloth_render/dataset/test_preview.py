@@ -1,0 +1,31 @@
+import numpy as np
+from PIL import Image
+
+from cloth_render.dataset import preview
+from tests.helpers.dataset_fixture import make_dataset
+
+
+def test_tone_map_is_srgb_and_composites_background():
+    rgb = np.zeros((2, 2, 3), np.float32)
+    rgb[0, 0] = 0.5
+    alpha = np.array([[1, 1], [0, 0]], np.float32)
+    out = preview.tone_map(rgb, alpha, normalise=False)
+    assert out.dtype == np.uint8
+    assert out[0, 0, 0] == 188          # sRGB(0.5) = 0.7354 -> 188
+    assert out[1, 0, 0] == preview.to_srgb8(np.float32(preview.BACKGROUND))
+
+
+def test_sheet_and_card_from_data(tmp_path):
+    make_dataset(tmp_path / "d", n_shards=2, per_shard=3)
+    assert preview.main([str(tmp_path / "d"), "--count", "4"]) == 0
+    sheet = Image.open(tmp_path / "d/preview/contact_sheet.png")
+    assert sheet.height == 4 * 162 and sheet.width == 4 * 160
+    card = (tmp_path / "d/README.md").read_text()
+    assert "samples: **6** in 2 shards" in card and "32²" in card
+    assert "Monk Skin Tone" in card and "CC-BY 4.0" in card and "cloth simulation beside it" in card
+    for name in ("garment_types.png", "texture_families.png", "poses.png", "light_counts.png"):
+        assert (tmp_path / "d/preview" / name).stat().st_size > 1000
+        assert f"preview/{name}" in card
+    stats = preview.collect_stats(tmp_path / "d")
+    assert stats["garment_type"] == {"tshirt": 6} and sum(stats["lights"].values()) == 6
+    assert len(stats["pose"]) == 3

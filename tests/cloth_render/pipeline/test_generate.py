@@ -1,0 +1,110 @@
+"""End to end: real renders of real drapes, resume after kill -9, determinism, bad input."""
+
+import json
+import os
+import signal
+import time
+
+import numpy as np
+import pytest
+
+from cloth_render.dataset import intrinsics, shards
+from cloth_render.dataset.passes import Pass
+from tests.helpers.generate_helpers import dataset, generate
+
+pytestmark = [pytest.mark.blender, pytest.mark.slow]
+
+
+@pytest.fixture
+def reference(reference_run):
+    return reference_run
+
+
+def test_run_writes_exact_readable_shards(reference):
+    out, _ = reference
+    data = dataset(out)
+    assert len(data) == 4 and len(shards.shard_paths(out)) == 2
+    for key, members in data.items():
+        s = shards.decode_sample(key, members)
+        p = s.passes
+        assert p[Pass.IMAGE].shape == (64, 64, 3) and p[Pass.SEGMENTATION].dtype == np.uint8
+        rep = intrinsics.check(p[Pass.IMAGE], p[Pass.ALBEDO], p[Pass.SHADING], p[Pass.ALPHA])
+        assert rep.ok and rep.n_foreground > 100, rep.reason()
+        assert {1, 2} <= set(np.unique(p[Pass.SEGMENTATION]))         # skin and a garment
+        assert s.meta["spec"]["key"] == key and 10 <= len(s.meta["spec"]["variant"]["lighting"]["points"]) <= 20
+    index = json.loads((out / "index.json").read_text())
+    assert index["n_samples"] == 4 and not any((out / "staging").iterdir())
+    summary = (out / "log/last_summary.txt").read_text()
+    assert "samples written : 4 of 4" in summary
+
+
+def test_same_seed_same_pixels_from_a_fresh_simulation(reference, tmp_path):
+    out, _ = reference
+    r = generate(tmp_path / "again", 2, cache=tmp_path / "fresh-cache")   # re-simulates the drape
+    assert r.returncode == 0, r.stdout + r.stderr
+    a, b = dataset(out), dataset(tmp_path / "again")
+    for key in b:
+        for member in (f"{key}.image.exr", f"{key}.albedo.exr", f"{key}.shading.exr", f"{key}.seg.png"):
+            assert a[key][member] == b[key][member], member
+
+
+def test_kill_minus_9_then_resume_gives_the_uninterrupted_dataset(reference, tmp_path):
+    out, cache = reference
+    p = generate(tmp_path / "out", 4, cache=cache, wait=False)
+    staging = tmp_path / "out" / "staging"
+    deadline = time.monotonic() + 600
+    while time.monotonic() < deadline and not list(staging.glob("*.tar")) and p.poll() is None:
+        time.sleep(0.2)
+    os.killpg(p.pid, signal.SIGKILL)            # coordinator and its workers, mid-run
+    p.wait()
+    r = generate(tmp_path / "out", 4, cache=cache)
+    assert r.returncode == 0, r.stdout + r.stderr
+    assert "resuming" in r.stdout
+    a, b = dataset(out), dataset(tmp_path / "out")
+    assert sorted(a) == sorted(b)
+    for key in a:
+        for member in a[key]:
+            if member.endswith(".json"):
+                ja, jb = json.loads(a[key][member]), json.loads(b[key][member])
+                assert ja["spec"] == jb["spec"]
+            else:
+                assert a[key][member] == b[key][member], member
+
+
+def test_other_run_in_out_dir_is_refused_and_untouched(reference, tmp_path):
+    out, cache = reference
+    before = {p: p.stat().st_mtime_ns for p in out.rglob("*") if p.is_file()}
+    r = generate(out, 4, "--seed", "99", cache=cache)
+    assert r.returncode == 2 and "holds run" in r.stderr and "--replace" in r.stderr
+    assert {p: p.stat().st_mtime_ns for p in out.rglob("*") if p.is_file()} == before
+
+
+def test_bad_config_value_is_one_clear_error(tmp_path):
+    r = generate(tmp_path / "out", 2, "--set", "lighting.n_point_lights=[5]", cache=tmp_path / "c")
+    assert r.returncode == 2
+    assert "lighting.n_point_lights: expected 2 values" in r.stderr
+    assert len(r.stderr.strip().splitlines()) == 1
+    assert not (tmp_path / "out").exists()
+
+
+def test_missing_asset_file_is_one_clear_error_and_writes_nothing(tmp_path):
+    r = generate(tmp_path / "out", 2, "--set", "avatar.poses=assets_manifest/no_such_poses.yaml", cache=tmp_path / "c")
+    assert r.returncode == 2
+    assert "no_such_poses.yaml" in r.stderr and len(r.stderr.strip().splitlines()) == 1
+    assert not (tmp_path / "out").exists()
+
+
+def test_a_top_over_a_bottom_renders_both_layers(tmp_path):
+    # sleeved top + bottom: the welded two-layer drape with self-collision, through the gates
+    r = generate(tmp_path / "outfit", 2, "--set", "garments.types=[shorts,tshirt]", cache=tmp_path / "cache")
+    assert r.returncode == 0, r.stdout + r.stderr
+    data = dataset(tmp_path / "outfit")
+    assert len(data) == 2
+    for key, members in data.items():
+        s = shards.decode_sample(key, members)
+        garments = s.meta["spec"]["drape"]["outfit"]["garments"]
+        assert [g["garment_type"] for g in garments] == ["shorts", "tshirt"]
+        p = s.passes
+        assert {1, 2, 3} <= set(np.unique(p[Pass.SEGMENTATION]))      # skin, shorts, t-shirt
+        rep = intrinsics.check(p[Pass.IMAGE], p[Pass.ALBEDO], p[Pass.SHADING], p[Pass.ALPHA])
+        assert rep.ok, rep.reason()

@@ -1,0 +1,55 @@
+from dataclasses import dataclass
+
+import numpy as np
+import pytest
+
+from cloth_render.dataset.passes import SEG_FIRST_GARMENT, SEG_SKIN
+from cloth_render.sample import compose
+from cloth_render.sample.spec import draw_drape, draw_variant
+
+
+@dataclass
+class FakeGarment:      # the fields compose reads from a DrapedGarment
+    vertices: np.ndarray
+    faces: np.ndarray
+    uv: np.ndarray
+    panel_group: np.ndarray
+
+
+def box(lo, hi, groups=1):
+    v = np.array([[x, y, z] for x in (lo[0], hi[0]) for y in (lo[1], hi[1]) for z in (lo[2], hi[2])], np.float32)
+    f = np.array([[0, 1, 2], [1, 3, 2], [4, 5, 6], [5, 7, 6]], np.int32)
+    return v, f, np.zeros((len(f), 3, 2), np.float32), (np.arange(len(f)) % groups).astype(np.int32)
+
+
+def test_scene_labels_materials_and_framing(smoke_setup):
+    cfg, libs = smoke_setup
+    drape = draw_drape(cfg, libs, 0)
+    n = len(drape.outfit.garments)
+    bv, bf, buv, _ = box((-0.2, -0.1, 0.0), (0.2, 0.1, 1.7))
+    garments = [FakeGarment(*box((-0.25, -0.15, 0.8), (0.25, 0.15, 1.2), groups=2)) for _ in range(n)]
+    scene = compose.build_scene(bv, bf, buv, garments)
+    labels = [m.seg_label for m in scene.desc.meshes]
+    assert labels == [SEG_SKIN] + [SEG_FIRST_GARMENT + i for i in range(n)]
+    np.testing.assert_allclose(scene.centre_garments, [0, 0, 1.0], atol=1e-6)
+    v = draw_variant(cfg, libs, 0, drape, tuple(2 for _ in range(n)))
+    var, realised = compose.variant(drape, v, scene, libs.textures, 96)
+    assert len(var.materials["body"]) == 1 and var.materials["body"][0].texture is None
+    for i in range(n):
+        mats = var.materials[compose.garment_name(i)]
+        assert len(mats) == 2 and all(m.texture and m.texture.endswith(".png") for m in mats)
+    eye = np.asarray(realised["camera_location"])
+    centre = scene.centre_garments if v.camera.framing == "garments" else scene.centre_body
+    assert np.linalg.norm(eye - centre) > realised["subject_radius"]
+
+
+def test_too_few_texture_choices_is_an_error(smoke_setup):
+    cfg, libs = smoke_setup
+    drape = draw_drape(cfg, libs, 0)
+    n = len(drape.outfit.garments)
+    bv, bf, buv, _ = box((-0.2, -0.1, 0.0), (0.2, 0.1, 1.7))
+    scene = compose.build_scene(bv, bf, buv, [FakeGarment(*box((-0.2, -0.1, 0.8), (0.2, 0.1, 1.2), 3))
+                                              for _ in range(n)])
+    v = draw_variant(cfg, libs, 0, drape, tuple(1 for _ in range(n)))
+    with pytest.raises(ValueError, match="3 panel groups but only 1 texture choices"):
+        compose.variant(drape, v, scene, libs.textures, 96)

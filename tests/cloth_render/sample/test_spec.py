@@ -1,0 +1,54 @@
+import json
+
+from cloth_render import config
+from cloth_render.sample.spec import SampleSpec, draw_sample, group_of
+
+
+def test_same_seed_and_index_give_the_same_spec(smoke_setup):
+    cfg, libs = smoke_setup
+    a = draw_sample(cfg, libs, cfg.content_hash(), 5, _groups(cfg, libs, 5))
+    b = draw_sample(cfg, libs, cfg.content_hash(), 5, _groups(cfg, libs, 5))
+    assert a.to_dict() == b.to_dict()
+    assert SampleSpec.from_dict(json.loads(json.dumps(a.to_dict()))).to_dict() == a.to_dict()
+
+
+def _groups(cfg, libs, index):
+    from cloth_render.sample.spec import draw_drape
+
+    return tuple(1 for _ in draw_drape(cfg, libs, group_of(cfg, index)).outfit.garments)
+
+
+def test_indices_of_one_group_share_the_drape_and_differ_in_the_variant(smoke_setup):
+    cfg, libs = smoke_setup
+    r = cfg.run.renders_per_drape
+    a = draw_sample(cfg, libs, "run", 0, _groups(cfg, libs, 0))
+    b = draw_sample(cfg, libs, "run", r - 1, _groups(cfg, libs, r - 1))
+    c = draw_sample(cfg, libs, "run", r, _groups(cfg, libs, r))
+    assert a.drape == b.drape and a.drape != c.drape
+    assert a.variant.lighting != b.variant.lighting and a.variant.camera != b.variant.camera
+    assert a.key != b.key and a.key.startswith("run-")
+
+
+def test_another_run_seed_changes_everything(smoke_setup):
+    cfg, libs = smoke_setup
+    other = config.load(config.PROJECT_ROOT / "pipelines/smoke.yaml", {"run.seed": cfg.run.seed + 1})
+    a = draw_sample(cfg, libs, "r", 3, _groups(cfg, libs, 3))
+    b = draw_sample(other, libs, "r", 3, _groups(other, libs, 3))
+    assert a.drape.body != b.drape.body and a.variant.lighting != b.variant.lighting
+
+
+def test_a_retry_attempt_redraws_only_its_part(smoke_setup):
+    cfg, libs = smoke_setup
+    g = _groups(cfg, libs, 2)
+    base = draw_sample(cfg, libs, "r", 2, g)
+    again = draw_sample(cfg, libs, "r", 2, g, variant_attempt=1)
+    assert again.drape == base.drape and again.variant != base.variant and again.variant.attempt == 1
+
+
+def test_textures_follow_the_single_colour_fraction(smoke_setup):
+    cfg, libs = smoke_setup
+    solid = config.load(config.PROJECT_ROOT / "pipelines/smoke.yaml", {"textures.single_colour_fraction": 1.0})
+    s = draw_sample(solid, libs, "r", 0, _groups(solid, libs, 0))
+    for garment in s.variant.textures:
+        for choice in garment:
+            assert libs.textures.by_id(choice.texture_id).single_colour
