@@ -3,7 +3,7 @@
     python benchmarks/loader_throughput.py                    # synthetic 512^2 shards made here
     python benchmarks/loader_throughput.py --shards out/run   # a real rendered run
 
-Without --shards it writes stand-in shards (train/synthetic.py: same layout and
+Without --shards it writes stand-in shards (train/data/synthetic.py: same layout and
 codecs as the generator's, 512^2 half/ZIP EXRs) to a temporary folder, builds
 the cache with train.prepare at --cache-size, then times full passes of the
 training loader (decode, random crop, resize, flip, collate) over both.

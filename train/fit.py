@@ -4,7 +4,7 @@ The loop, in full:
 
     for epoch:                       # the shard stream is re-ordered by (seed, epoch)
         for batch in synthetic:      # + a batch of I_real, S_real, textured crops if configured
-            train_step(...)          # G forward, D update, G update (train/steps.py)
+            train_step(...)          # G forward, D update, G update (train/model/steps.py)
             log scalars / image grid, checkpoint every N steps
 
 Run it under `torchrun --nproc_per_node N -m train.fit ...` for DDP. Resume

@@ -10,7 +10,7 @@ from pathlib import Path
 
 import bpy
 
-from cloth_render.sample.scene_desc import Material
+from cloth_render.scene.desc import Material
 
 _IMAGE_CACHE: dict[tuple[str, str], bpy.types.Image] = {}
 

@@ -8,7 +8,7 @@ import numpy as np
 from cloth_render.blender import materials, render
 from cloth_render.config import RenderSection
 from cloth_render.dataset.passes import Pass
-from cloth_render.sample.scene_desc import CameraDesc, MeshDesc, SceneDesc, Variant
+from cloth_render.scene.desc import CameraDesc, MeshDesc, SceneDesc, Variant
 
 MAX_POINT_LIGHTS = 256
 

@@ -12,6 +12,7 @@ import json
 import sys
 from collections import Counter
 from pathlib import Path
+from typing import Callable
 
 import numpy as np
 from PIL import Image
@@ -107,13 +108,16 @@ def collect_stats(root: Path) -> dict:
     return st
 
 
-def texture_families(ids: Counter) -> tuple[Counter, dict]:
-    """Texture-family histogram and licences of the textures used (from the texture manifest)."""
+def texture_families(ids: Counter, load_textures: Callable | None) -> tuple[Counter, dict]:
+    """Texture-family histogram and licences of the textures used (from the texture manifest).
+
+    `load_textures() -> TextureLibrary` is passed in by the CLI: this package holds the on-disk
+    format and does not depend on the texture database."""
     fam, lic = Counter(), Counter()
     try:
-        from cloth_render.textures import load_library
-
-        lib = load_library()
+        if load_textures is None:
+            raise LookupError("no texture library given")
+        lib = load_textures()
         for tid, c in ids.items():
             try:
                 e = lib.by_id(tid)
@@ -142,10 +146,10 @@ def bar_plot(counter: Counter, title: str, path: Path) -> None:
     plt.close(fig)
 
 
-def dataset_card(root: Path, out: Path) -> Path:
+def dataset_card(root: Path, out: Path, load_textures: Callable | None = None) -> Path:
     st = collect_stats(root)
     index = st["index"]
-    families, licences = texture_families(st["texture"])
+    families, licences = texture_families(st["texture"], load_textures)
     plots = {"garment_types.png": (st["garment_type"], "garment types"),
              "texture_families.png": (families, "texture families"),
              "poses.png": (st["pose"], "poses"),
@@ -189,7 +193,7 @@ def dataset_card(root: Path, out: Path) -> Path:
     return card
 
 
-def main(argv=None) -> int:
+def main(argv=None, load_textures: Callable | None = None) -> int:
     ap = argparse.ArgumentParser(prog="python -m cloth_render.preview",
                                  description="Contact sheets and a dataset card (DIR/README.md) for a generated dataset.")
     ap.add_argument("dir", type=Path)
@@ -205,7 +209,7 @@ def main(argv=None) -> int:
     samples = pick(args.dir, args.count, args.seed)
     if samples:
         contact_sheet(samples).save(out / "contact_sheet.png")
-    card = dataset_card(args.dir, out)
+    card = dataset_card(args.dir, out, load_textures)
     print(f"wrote {out / 'contact_sheet.png'} ({len(samples)} samples) and {card}")
     return 0
 

@@ -138,7 +138,7 @@ def load_result(path: Path) -> DrapeResult:
 
 
 # ---------------------------------------------------------------------------- simulation
-def _simulate(job):
+def simulate_cloth(job):
     """The Blender call (tests count or replace it)."""
     from cloth_render.blender.cloth import simulate
 
@@ -306,11 +306,11 @@ def drape(outfit: OutfitSpec, body_frames: np.ndarray, body_faces: np.ndarray, s
         # A retry sews longer as well as from a new jitter: a seam that rings on its springs
         # settles with time (docs/garments.md), one that sliding cloth drags open does not.
         sew_s = replace(s, sew_frames=s.sew_frames * (1 + attempt))
-        sewn = best_sewn(_simulate(sew_job(prep, body_frames, body_faces, sew_s,
+        sewn = best_sewn(simulate_cloth(sew_job(prep, body_frames, body_faces, sew_s,
                                            np.random.default_rng([int(seed), attempt]))), prep.sew_pairs)
         if attempt + 1 < attempts and max_gap(sewn, prep.sew_pairs) > s.max_seam_gap_m:
             continue   # not sewn: the seam gate would fail whatever the pose does, skip its simulation
-        final = _last(_simulate(pose_job(prep, wm, sewn, body_frames, body_faces, s)))
+        final = _last(simulate_cloth(pose_job(prep, wm, sewn, body_frames, body_faces, s)))
         if s.cleanup_rounds > 0:
             final = clean_up(prep, wm, final, body_frames[-1], body_faces, s)
         final = wm.split(final)

@@ -8,14 +8,14 @@ import numpy as np
 
 from cloth_render.dataset.passes import SEG_FIRST_GARMENT, SEG_SKIN
 from cloth_render.sample import camera as cam
-from cloth_render.sample.scene_desc import (
+from cloth_render.sample.spec import DrapeSpec, VariantSpec
+from cloth_render.scene.desc import (
     CameraDesc,
     Material,
     MeshDesc,
     SceneDesc,
     Variant,
 )
-from cloth_render.sample.spec import DrapeSpec, VariantSpec
 from cloth_render.textures import TextureLibrary, uv_transform
 
 BODY = "body"

@@ -4,38 +4,12 @@ lights on the upper hemisphere around the subject, with random intensity."""
 from __future__ import annotations
 
 import math
-from dataclasses import asdict, dataclass
 
 import numpy as np
 
 from cloth_render.config import LightingSection
 from cloth_render.sample.seeding import integer, uniform
-
-
-@dataclass(frozen=True)
-class PointLight:
-    # Offset from the subject centre, metres (the scene adds the centre).
-    offset: tuple[float, float, float]
-    power_w: float
-    radius_m: float
-    temperature_k: float
-
-
-@dataclass(frozen=True)
-class LightingSpec:
-    sky_strength: float        # radiance of the upper hemisphere (W/m^2/sr, Blender units)
-    ground_fraction: float     # lower hemisphere radiance relative to the sky
-    sky_temperature_k: float
-    points: tuple[PointLight, ...]
-
-    def to_dict(self) -> dict:
-        return asdict(self)
-
-    @staticmethod
-    def from_dict(d: dict) -> "LightingSpec":
-        pts = tuple(PointLight(tuple(p["offset"]), p["power_w"], p["radius_m"], p["temperature_k"])
-                    for p in d["points"])
-        return LightingSpec(d["sky_strength"], d["ground_fraction"], d["sky_temperature_k"], pts)
+from cloth_render.scene.desc import LightingSpec, PointLight
 
 
 def upper_hemisphere_direction(g: np.random.Generator, elevation_deg: tuple[float, float]) -> np.ndarray:

@@ -27,7 +27,7 @@ class ParamError(ValueError):
         return type(self), (self.key, self.message)
 
 
-_MISSING = object()
+MISSING = object()
 
 
 def _list(key, v, lo: int, hi: int, what: str) -> list:
@@ -46,7 +46,7 @@ def same_length(p: dict, key: str, other: str) -> None:
 class Num:
     lo: float
     hi: float
-    default: Any = _MISSING
+    default: Any = MISSING
     integer: bool = False
 
     def check(self, key, v):
@@ -65,7 +65,7 @@ class Nums:
     hi: float
     min_len: int = 1
     max_len: int = 64
-    default: Any = _MISSING
+    default: Any = MISSING
     integer: bool = False
 
     def check(self, key, v):
@@ -76,7 +76,7 @@ class Nums:
 
 @dataclass(frozen=True)
 class Colour:
-    default: Any = _MISSING
+    default: Any = MISSING
 
     def check(self, key, v):
         if not is_hex(v):
@@ -88,7 +88,7 @@ class Colour:
 class Colours:
     min_len: int = 1
     max_len: int = 16
-    default: Any = _MISSING
+    default: Any = MISSING
 
     def check(self, key, v):
         v = _list(key, v, self.min_len, self.max_len, "'#rrggbb' colours")
@@ -98,7 +98,7 @@ class Colours:
 @dataclass(frozen=True)
 class Choice:
     options: tuple[str, ...]
-    default: Any = _MISSING
+    default: Any = MISSING
 
     def check(self, key, v):
         if v not in self.options:
@@ -111,7 +111,7 @@ class Words:
     min_len: int = 1
     max_len: int = 16
     max_chars: int = 24
-    default: Any = _MISSING
+    default: Any = MISSING
 
     def check(self, key, v):
         v = _list(key, v, self.min_len, self.max_len, "strings")
@@ -123,7 +123,7 @@ class Words:
 
 @dataclass(frozen=True)
 class Flag:
-    default: Any = _MISSING
+    default: Any = MISSING
 
     def check(self, key, v):
         if not isinstance(v, bool):
@@ -144,7 +144,7 @@ def validate(schema: dict, params) -> dict:
     for key, kind in schema.items():
         if key in params:
             out[key] = kind.check(key, params[key])
-        elif kind.default is not _MISSING:
+        elif kind.default is not MISSING:
             out[key] = copy.deepcopy(kind.default)
         else:
             raise ParamError(key, "is required")

@@ -6,13 +6,14 @@ import numpy as np
 import pytest
 
 from tests.helpers.intrinsic_scene import scene, write_mit_object, write_run
-from train import evaluate as ev  # the CLI
+from train import evaluate as cli
 from train.evaluation import annotations as an
 from train.evaluation import autoannotate as aa
+from train.evaluation import evaluate as ev
 
 
 def _run(args, capsys):
-    rc = ev.main([str(a) for a in args])
+    rc = cli.main([str(a) for a in args])
     out = capsys.readouterr()
     return rc, out.out, out.err
 

@@ -12,7 +12,7 @@ step order. Hence the batches do not depend on the number of workers, and a
 resumed run skips `skip` steps without decoding them and sees exactly the
 batches it would have seen.
 
-The real-image sets ({I_real}, {S_real}) are in train/real_sets.py.
+The real-image sets ({I_real}, {S_real}) are in train/data/real_sets.py.
 """
 
 from __future__ import annotations

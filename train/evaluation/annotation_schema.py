@@ -3,7 +3,7 @@
 Every problem raises one AnnotationError naming the file and the field, e.g.
 `a.json: field 'regions[2].polygons[0]': must be a list of at least 3 [x, y] points`.
 Unknown keys are errors too (they are usually typos). The format itself is
-documented in docs/CONTRACTS.md and docs/metric.md; train/annotations.py reads it.
+documented in docs/CONTRACTS.md and docs/metric.md; train/evaluation/annotations.py reads it.
 """
 
 from __future__ import annotations

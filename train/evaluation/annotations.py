@@ -5,7 +5,7 @@ constant-reflectance regions R_c (polygons, points and/or an RLE mask; entries t
 share an id are one region, regions of different ids may not overlap),
 reflectance-edge scribbles (polylines with a width), an optional reflectance-edge
 RLE mask (auto annotations) and the Canny settings. The validator lives in
-train/annotation_schema.py.
+train/evaluation/annotation_schema.py.
 
 From an annotation and its image, `masks()` gives
     E_Canny = Canny(8-bit sRGB grey image, settings)

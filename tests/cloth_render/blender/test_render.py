@@ -12,11 +12,12 @@ from cloth_render.config import RenderSection  # noqa: E402
 from cloth_render.dataset import intrinsics  # noqa: E402
 from cloth_render.dataset.passes import DEFAULT_PASSES, Pass  # noqa: E402
 from cloth_render.sample import camera as cam  # noqa: E402
-from cloth_render.sample.lighting import LightingSpec, PointLight  # noqa: E402
-from cloth_render.sample.scene_desc import (  # noqa: E402
+from cloth_render.scene.desc import (  # noqa: E402  # noqa: E402
     CameraDesc,
+    LightingSpec,
     Material,
     MeshDesc,
+    PointLight,
     SceneDesc,
     Variant,
 )

@@ -9,7 +9,7 @@ from cloth_render.blender.scene import BlenderScene  # noqa: E402
 from cloth_render.config import RenderSection  # noqa: E402
 from cloth_render.dataset.passes import Pass  # noqa: E402
 from cloth_render.sample.lighting import LightingSpec  # noqa: E402
-from cloth_render.sample.scene_desc import (  # noqa: E402
+from cloth_render.scene.desc import (  # noqa: E402
     CameraDesc,
     Material,
     MeshDesc,

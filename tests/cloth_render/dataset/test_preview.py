@@ -2,6 +2,7 @@ import numpy as np
 from PIL import Image
 
 from cloth_render.dataset import preview
+from cloth_render.textures import load_library
 from tests.helpers.dataset_fixture import make_dataset
 
 
@@ -17,7 +18,7 @@ def test_tone_map_is_srgb_and_composites_background():
 
 def test_sheet_and_card_from_data(tmp_path):
     make_dataset(tmp_path / "d", n_shards=2, per_shard=3)
-    assert preview.main([str(tmp_path / "d"), "--count", "4"]) == 0
+    assert preview.main([str(tmp_path / "d"), "--count", "4"], load_textures=load_library) == 0
     sheet = Image.open(tmp_path / "d/preview/contact_sheet.png")
     assert sheet.height == 4 * 162 and sheet.width == 4 * 160
     card = (tmp_path / "d/README.md").read_text()

@@ -37,8 +37,8 @@ def small(tmp_path, **kw):
 def test_small_drape_passes_gates_is_deterministic_and_cached(body, tmp_path, monkeypatch):
     frames, faces = body
     calls = []
-    real = drape_mod._simulate
-    monkeypatch.setattr(drape_mod, "_simulate", lambda job: calls.append(len(job.start)) or real(job))
+    real = drape_mod.simulate_cloth
+    monkeypatch.setattr(drape_mod, "simulate_cloth", lambda job: calls.append(len(job.start)) or real(job))
     s = small(tmp_path)
 
     first = drape(SKIRT, frames, faces, s, seed=3)
@@ -83,7 +83,7 @@ def test_key_changes_with_every_input(body):
 
 def test_an_outfit_that_cannot_be_built_is_dropped_with_its_reason(body, tmp_path, monkeypatch):
     frames, faces = body
-    monkeypatch.setattr(drape_mod, "_simulate", lambda job: pytest.fail("must not simulate"))
+    monkeypatch.setattr(drape_mod, "simulate_cloth", lambda job: pytest.fail("must not simulate"))
     ext = OutfitSpec((GarmentSpec("coat-9", "external", {}, "denim", source=str(tmp_path / "missing.obj")),))
     r = drape(ext, frames, faces, small(tmp_path), seed=0)
     assert not r.gates.passed and r.garments == []
@@ -103,7 +103,7 @@ def test_an_unsewn_attempt_is_retried_with_longer_sewing_and_no_pose_simulation(
             return {k: x for k in job.record}
         return {len(job.body_frames) - 1: x}
 
-    monkeypatch.setattr(drape_mod, "_simulate", fake)
+    monkeypatch.setattr(drape_mod, "simulate_cloth", fake)
     s = small(tmp_path, retries=1)
     r = drape(SKIRT, frames, faces, s, seed=0, use_cache=False)
     kinds = ["sew" if len(j.sew_pairs) else "pose" for j in jobs]

@@ -65,17 +65,17 @@ def test_document_level_errors(tmp_path):
     expect_error(tmp_path, ["just a string"], "textures[0]", "mapping")
     m = tmp_path / "bad.yaml"
     m.write_text("version: 1\ntextures: [a: b\n")
-    with pytest.raises(ManifestError, match="not valid YAML") as info:
+    with pytest.raises(ManifestError, match="malformed YAML") as info:
         load_library(m)
     assert str(m) in str(info.value)
-    with pytest.raises(ManifestError, match="cannot read"):
+    with pytest.raises(ManifestError, match="file not found"):
         load_library(tmp_path / "missing.yaml")
 
 
 def test_only_safe_yaml(tmp_path):
     m = tmp_path / "m.yaml"
     m.write_text("version: 1\ntextures: !!python/object/apply:os.getcwd []\n")
-    with pytest.raises(ManifestError, match="not valid YAML"):
+    with pytest.raises(ManifestError, match="malformed YAML"):
         load_library(m)
 
 

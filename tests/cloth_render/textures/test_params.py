@@ -53,7 +53,7 @@ def test_every_family_default_passes_its_own_check():
     # Re-validating filled-in params (what the builder does) must not fail on a default.
     for fam in registry.families().values():
         for key, kind in fam.schema.items():
-            if kind.default is not P._MISSING:
+            if kind.default is not P.MISSING:
                 kind.check(key, kind.default)
 
 

@@ -1,7 +1,14 @@
 import numpy as np
 import pytest
 
-from tests.helpers.realdata_fixture import LABEL_MAP, MIN_AREA, SKIRT, TOP, parsed, photos
+from tests.helpers.realdata_fixture import (
+    LABEL_MAP,
+    MIN_AREA,
+    SKIRT,
+    TOP,
+    parsed,
+    photos,
+)
 from train.realdata.items import (
     ItemParams,
     extract_items,

@@ -1,7 +1,7 @@
 import numpy as np
 import pytest
 
-from cloth_render.sample.scene_desc import MeshDesc, SceneDesc
+from cloth_render.scene.desc import MeshDesc, SceneDesc
 
 
 def tri(**kw):

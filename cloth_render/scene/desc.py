@@ -8,11 +8,35 @@ render and is cheap to apply.
 
 from __future__ import annotations
 
-from dataclasses import dataclass, field
+from dataclasses import asdict, dataclass, field
 
 import numpy as np
 
-from cloth_render.sample.lighting import LightingSpec
+
+@dataclass(frozen=True)
+class PointLight:
+    # Offset from the subject centre, metres (the scene adds the centre).
+    offset: tuple[float, float, float]
+    power_w: float
+    radius_m: float
+    temperature_k: float
+
+
+@dataclass(frozen=True)
+class LightingSpec:
+    sky_strength: float        # radiance of the upper hemisphere (W/m^2/sr, Blender units)
+    ground_fraction: float     # lower hemisphere radiance relative to the sky
+    sky_temperature_k: float
+    points: tuple[PointLight, ...]
+
+    def to_dict(self) -> dict:
+        return asdict(self)
+
+    @staticmethod
+    def from_dict(d: dict) -> "LightingSpec":
+        pts = tuple(PointLight(tuple(p["offset"]), p["power_w"], p["radius_m"], p["temperature_k"])
+                    for p in d["points"])
+        return LightingSpec(d["sky_strength"], d["ground_fraction"], d["sky_temperature_k"], pts)
 
 
 @dataclass(frozen=True)
