@@ -22,6 +22,7 @@ import sys
 from dataclasses import asdict
 from pathlib import Path
 
+from cloth_render import pathargs
 from cloth_render.dataset import shards as shard_io
 from train.evaluation import annotations as ann_io
 from train.evaluation import metric, mit
@@ -46,6 +47,19 @@ def load_predictor(path: str):
     from train.predict import Predictor
 
     return Predictor.from_checkpoint(path)
+
+
+def check_paths(args) -> None:
+    """Inputs readable and outputs writable before any method runs (an evaluation can take hours)."""
+    pathargs.existing_dir(args.data, "--data")
+    pathargs.output_file(args.out, "--out")
+    pathargs.output_file(args.csv or args.out.with_suffix(".csv"), "--csv")
+    if args.save_annotations is not None:
+        pathargs.output_dir(args.save_annotations, "--save-annotations")
+    for spec in args.method:
+        name, _, path = spec.partition(":")
+        if name == "clothinnet" and path:
+            pathargs.existing_file(path, "--method clothinnet:")
 
 
 def build_parser() -> argparse.ArgumentParser:
@@ -89,8 +103,7 @@ def main(argv: list[str] | None = None) -> int:
         cfg = metric.MetricConfig(tau=args.tau, gradient=args.gradient, channels=args.channels,
                                   edge_normalisation=args.edge_normalisation, local_sigma=args.local_sigma,
                                   shading_reference=args.shading_reference, aggregate=args.aggregate)
-        if not args.data.is_dir():
-            raise EvaluateError(f"--data {args.data}: not a directory")
+        check_paths(args)
         kind = detect_kind(args.data) if args.kind == "auto" else args.kind
         if cfg.shading_reference == "ground-truth" and kind != "shards":
             raise EvaluateError("--shading-reference ground-truth needs shards (real images have no albedo)")
@@ -104,6 +117,7 @@ def main(argv: list[str] | None = None) -> int:
                                         args.save_annotations)
             columns = metric.TABLE1_COLUMNS + (GT_COLUMNS[:2] if kind == "shards" else ())
     except (EvaluateError, ann_io.AnnotationError, mit.MitError, shard_io.ShardError, ValueError) as exc:
+        # ValueError covers pathargs.PathError and checkpoint.CheckpointError
         print(f"error: {exc}", file=sys.stderr)
         return 2
     result = {"kind": kind, "data": str(args.data), "metric_config": cfg.as_dict(),

@@ -25,6 +25,7 @@ import torch
 import yaml
 from tqdm import tqdm
 
+from cloth_render import pathargs
 from cloth_render.configio import ConfigError
 from cloth_render.dataset import shards
 from train import config as config_mod
@@ -149,6 +150,9 @@ def fit(cfg, shard_specs: list[str], out: Path, rt: Runtime, resume: str | None 
         (out / "config.yaml").write_text(yaml.safe_dump(config_mod.to_plain(cfg), sort_keys=False))
 
     urls = data.resolve_shards(shard_specs)
+    if rt.main:   # a run directory a generate run is still writing: only its published shards are read
+        for note in data.reader_notes(shard_specs):
+            print(f"note: {note}", file=sys.stderr)
     stream = data.ShardStream(urls, cfg.data, cfg.run.seed, rt.rank, rt.world, cfg.loss.mask_threshold)
     per_epoch = stream.steps_per_epoch(data.count_samples(shard_specs))
     reals = real_streams(cfg, rt, step)
@@ -225,16 +229,28 @@ def parse_args(argv=None) -> argparse.Namespace:
     return p.parse_args(argv)
 
 
+def check_paths(args, out: Path) -> None:
+    """Every path argument is the right kind of thing before anything is read or written."""
+    pathargs.existing_file(config_mod.resolve_path(args.config), "--config")
+    pathargs.output_dir(out, "--out")
+    for flag, path in (("--real-images", args.real_images), ("--real-shading", args.real_shading)):
+        if path:
+            pathargs.existing_dir(path, flag)
+    if args.resume and args.resume != "auto":
+        pathargs.existing_file(args.resume, "--resume")
+
+
 def main(argv=None) -> int:
     args = parse_args(argv)
     overrides = list(args.set) + ([f"optim.max_steps={args.max_steps}"] if args.max_steps is not None else [])
+    out = args.out or Path("runs") / config_mod.resolve_path(args.config).stem
     try:
+        check_paths(args, out)
         cfg = config_mod.load(args.config, overrides)
         cfg = config_mod.with_data_paths(cfg, args.real_images, args.real_shading)
-    except ConfigError as exc:
+    except (ConfigError, pathargs.PathError) as exc:
         print(f"error: {exc}", file=sys.stderr)
         return 2
-    out = args.out or Path("runs") / config_mod.resolve_path(args.config).stem
     if args.threads:
         torch.set_num_threads(args.threads)
     rt = setup(args.device, cfg.run)
@@ -243,7 +259,8 @@ def main(argv=None) -> int:
               f"out {out}", file=sys.stderr)
     try:
         fit(cfg, args.data, out, rt, args.resume)
-    except (data.DataError, shards.ShardError, checkpoint.CheckpointError, imageio.ImageReadError) as exc:
+    except (data.DataError, pathargs.PathError, shards.ShardError, checkpoint.CheckpointError,
+            imageio.ImageReadError) as exc:
         print(f"error: {exc}", file=sys.stderr)
         return 2
     finally:

@@ -24,6 +24,7 @@ import torch
 import torch.nn.functional as F
 from tqdm import tqdm
 
+from cloth_render import pathargs
 from train.data import imageio
 from train.model import checkpoint
 from train.model.networks import UNet
@@ -98,11 +99,15 @@ def main(argv=None) -> int:
     p.add_argument("--bf16", action="store_true", help="bf16 autocast (faster on AMX CPUs and GPUs)")
     args = p.parse_args(argv)
     try:
+        pathargs.existing_file(args.checkpoint, "CHECKPOINT")
+        for path in args.images:
+            pathargs.existing_file(path, "IMAGE")
+        pathargs.output_dir(args.out, "--out")
         pred = Predictor.from_checkpoint(args.checkpoint, args.device, args.bf16, args.max_side)
         for path in tqdm(args.images, unit="image", disable=len(args.images) < 2):
             r, s = pred(imageio.read_linear_rgb(path, linear=args.linear))
             write_outputs(args.out, path.stem, r, s)
-    except (checkpoint.CheckpointError, imageio.ImageReadError) as exc:
+    except (checkpoint.CheckpointError, imageio.ImageReadError, pathargs.PathError) as exc:
         print(f"error: {exc}", file=sys.stderr)
         return 2
     return 0

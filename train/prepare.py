@@ -28,6 +28,7 @@ import numpy as np
 import webdataset as wds
 from tqdm import tqdm
 
+from cloth_render import pathargs
 from cloth_render.dataset import intrinsics, shards
 from cloth_render.dataset.passes import Pass
 from train.data import augment
@@ -79,7 +80,7 @@ def prepare_shard(url: str, dest: Path, size: int) -> dict:
 
 
 def prepare(specs: list[str], size: int, out: Path, workers: int = 1) -> dict:
-    urls = data.resolve_shards(specs)
+    urls = data.resolve_shards(specs, "SHARDS")
     (out / "shards").mkdir(parents=True, exist_ok=True)
     dests = [out / "shards" / shards.SHARD_PATTERN.format(i) for i in range(len(urls))]
     index = {"version": shards.INDEX_VERSION, "shards": {},
@@ -116,8 +117,9 @@ def main(argv=None) -> int:
         print(f"error: --size {args.size} is below 8 pixels", file=sys.stderr)
         return 2
     try:
+        pathargs.output_dir(args.out, "--out")
         index = prepare(args.shards, args.size, args.out, args.workers)
-    except (data.DataError, shards.ShardError) as exc:
+    except (data.DataError, pathargs.PathError, shards.ShardError) as exc:
         print(f"error: {exc}", file=sys.stderr)
         return 2
     print(f"{index['n_samples']} samples in {index['n_shards']} shards -> {args.out}", file=sys.stderr)

@@ -17,7 +17,8 @@ from typing import Callable
 import numpy as np
 from PIL import Image
 
-from cloth_render.dataset import shards
+from cloth_render import pathargs
+from cloth_render.dataset import progress, shards
 from cloth_render.dataset.passes import Pass
 
 BACKGROUND = 0.18   # linear grey behind transparent pixels
@@ -156,7 +157,7 @@ def dataset_card(root: Path, out: Path, load_textures: Callable | None = None) -
              "light_counts.png": (st["lights"], "point lights per image")}
     for name, (counter, title) in plots.items():
         bar_plot(counter, title, out / name)
-    size = sum(p.stat().st_size for p in shards.shard_paths(root))
+    size = sum(p.stat().st_size for p in progress.progress(root).published)
     secs = np.asarray(st["seconds_cycles"], float)
     secs = secs[np.isfinite(secs)]
     shard_secs = Counter()
@@ -202,15 +203,25 @@ def main(argv=None, load_textures: Callable | None = None) -> int:
     ap.add_argument("--seed", type=int, default=0, help="which samples are picked")
     args = ap.parse_args(argv)
     out = args.out or args.dir / "preview"
+    try:
+        pathargs.existing_dir(args.dir, "DIR")
+        pathargs.output_dir(out, "--out")
+        pathargs.output_file(args.dir / "README.md", "DIR")   # the card goes beside the data
+    except pathargs.PathError as exc:
+        print(f"error: {exc}", file=sys.stderr)
+        return 2
     if not (args.dir / "index.json").exists():
         print(f"error: {args.dir}: no index.json; is this a cloth_render output directory?", file=sys.stderr)
         return 2
+    view = progress.progress(args.dir)
     out.mkdir(parents=True, exist_ok=True)
     samples = pick(args.dir, args.count, args.seed)
     if samples:
         contact_sheet(samples).save(out / "contact_sheet.png")
     card = dataset_card(args.dir, out, load_textures)
     print(f"wrote {out / 'contact_sheet.png'} ({len(samples)} samples) and {card}")
+    if view.note():
+        print(f"note: {view.note()}")
     return 0
 
 

@@ -19,7 +19,9 @@ from pathlib import Path
 import numpy as np
 import yaml
 
-from cloth_render.dataset import intrinsics, shards
+from cloth_render import pathargs
+from cloth_render.dataset import intrinsics, runlock, shards
+from cloth_render.dataset.progress import progress as published_view
 from cloth_render.dataset.passes import PASSES, SEG_FIRST_GARMENT, Pass, Storage
 
 REQUIRED_SPEC = {
@@ -121,6 +123,7 @@ def validate(root: Path, progress: bool = True) -> tuple[list[Problem], dict]:
     problems: list[Problem] = []
     try:
         index = shards.load_index(root)
+        view = published_view(root)
     except shards.ShardError as exc:
         return [Problem("index.json", "", "index", str(exc))], {}
     passes = expected_passes(root)
@@ -131,8 +134,9 @@ def validate(root: Path, progress: bool = True) -> tuple[list[Problem], dict]:
     stats = Counter()
     for name in sorted(set(index["shards"]) - set(on_disk)):
         problems.append(Problem(name, "", "index", "listed in index.json but missing on disk"))
-    for name in sorted(set(on_disk) - set(index["shards"])):
-        problems.append(Problem(name, "", "index", "shard on disk is not in index.json"))
+    if view.writer is None:   # beside a running job such a shard is one about to be published
+        for name in sorted(set(on_disk) - set(index["shards"])):
+            problems.append(Problem(name, "", "index", "shard on disk is not in index.json"))
     items = sorted(set(on_disk) & set(index["shards"]))
     if progress:
         from tqdm import tqdm
@@ -164,7 +168,10 @@ def validate(root: Path, progress: bool = True) -> tuple[list[Problem], dict]:
             shard_problems.append(Problem(name, "", "checksum", "shard sha256 differs from index.json"))
         problems += shard_problems
     stats["problems"] = len(problems)
-    return problems, dict(stats)
+    out = dict(stats)
+    if view.note():
+        out["note"] = view.note()
+    return problems, out
 
 
 def quarantine(root: Path, problems: list[Problem]) -> int:
@@ -208,6 +215,17 @@ def main(argv=None) -> int:
     ap.add_argument("--rebuild-index", action="store_true", help="recreate index.json from the shards first")
     ap.add_argument("--no-progress", action="store_true")
     args = ap.parse_args(argv)
+    try:
+        pathargs.existing_dir(args.dir, "DIR")
+        if args.fix or args.rebuild_index:
+            pathargs.output_dir(args.dir, "DIR")
+            writer = runlock.holder(args.dir)
+            if writer is not None:   # two writers of index.json would lose each other's entries
+                raise ValueError(f"{args.dir}: a generate run is writing it ({writer}); "
+                                 f"--fix and --rebuild-index must wait until it ends")
+    except ValueError as exc:
+        print(f"error: {exc}", file=sys.stderr)
+        return 2
     if not (args.dir / "shards").is_dir():
         print(f"error: {args.dir}: no shards/ directory; is this a cloth_render output directory?", file=sys.stderr)
         return 2
@@ -218,6 +236,8 @@ def main(argv=None) -> int:
         print(pr)
     print(f"{stats.get('samples', 0)} samples in {stats.get('shards', 0)} shards checked: "
           f"{len(problems)} problem(s)" + ("" if problems else " — all good"))
+    if stats.get("note"):
+        print(f"note: {stats['note']}")
     if problems and args.fix:
         print(f"quarantined {quarantine(args.dir, problems)} sample(s) into {args.dir / 'quarantine'}")
     return 1 if problems else 0

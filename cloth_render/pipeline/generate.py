@@ -16,8 +16,11 @@ from collections import Counter
 from pathlib import Path
 
 from cloth_render import config as config_mod
+from cloth_render import pathargs
 from cloth_render.configio import ConfigError, parse_override
+from cloth_render.dataset.runlock import RunLockedError
 from cloth_render.dataset.shards import ShardError
+from cloth_render.pipeline import faults
 from cloth_render.pipeline.run_dir import RunDir, RunDirError
 
 
@@ -97,27 +100,53 @@ def _quiet_warp() -> None:
         pass
 
 
+def open_run(args, cfg):
+    """Check the paths, validate every manifest, then lock and open the output directory.
+
+    All of it happens before anything is written, and a second coordinator on the same
+    directory stops here, naming the first (cloth_render/dataset/runlock.py)."""
+    out = pathargs.output_dir(args.out or Path("data") / args.config.stem, "--out")
+    from cloth_render.sample.spec import Libraries
+
+    libs = Libraries.load(cfg)      # validates every manifest before anything is written
+    run = RunDir(out, cfg)
+    resuming = run.open(replace=args.replace, n=cfg.run.n)
+    try:
+        if run.took_over is not None:
+            print(f"note: {out}: took over the lock left by a generate run that is gone ({run.took_over})")
+            run.log("lock_taken_over", previous=str(run.took_over))
+        run.remove_stale_temps()
+        run.plan(cfg.run.n)
+        published = run.published_shards(cfg.run.n)
+    except BaseException:
+        run.close()
+        raise
+    return run, resuming, libs, published
+
+
 def main(argv=None) -> int:
     args = parse_args(argv)
     try:
+        pathargs.existing_file(args.config, "--config")
         cfg = config_mod.load(args.config, overrides_from(args))
-    except ConfigError as exc:
+    except (ConfigError, pathargs.PathError) as exc:
         print(f"error: {exc}", file=sys.stderr)
         return 2
     _quiet_warp()
-    out = args.out or Path("data") / args.config.stem
-    n = cfg.run.n
-    run = RunDir(out, cfg)
     try:
-        from cloth_render.sample.spec import Libraries
-
-        libs = Libraries.load(cfg)      # validates every manifest before anything is written
-        resuming = run.open(replace=args.replace)
-        run.remove_stale_temps()
-        published = run.published_shards(n)
-    except (ConfigError, RunDirError, ShardError, ValueError) as exc:
+        run, resuming, libs, published = open_run(args, cfg)
+    except (ConfigError, RunDirError, RunLockedError, ShardError, ValueError) as exc:
         print(f"error: {exc}", file=sys.stderr)
         return 2
+    try:
+        return render(args, cfg, run, resuming, libs, published)
+    finally:
+        run.close()
+
+
+def render(args, cfg, run: RunDir, resuming: bool, libs, published: set[int]) -> int:
+    """Dispatch the shards still to do, publish them as they come, print the summary."""
+    out, n = run.root, cfg.run.n
     from cloth_render.textures import ensure_built
 
     ensure_built(libs.textures, progress=not args.no_progress)
@@ -140,6 +169,7 @@ def main(argv=None) -> int:
             bar.update(1)
         elif kind == "shard_done":
             entry = info["entry"]
+            faults.maybe("publish", shard=info["shard"])   # the shard is on disk, not yet listed
             run.publish({k: v for k, v in entry.items()})
             run.clear_staging(info["shard"], n)
             run.log("shard_published", shard=info["shard"], n=entry["n"], rejected=len(entry.get("rejected", [])),

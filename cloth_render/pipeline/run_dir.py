@@ -13,13 +13,13 @@ import os
 import platform
 import shutil
 import time
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from pathlib import Path
 
 import yaml
 
 from cloth_render.config import RunConfig
-from cloth_render.dataset import shards
+from cloth_render.dataset import runlock, shards
 from cloth_render.sample.seeding import sample_key
 
 RUN_VERSION = 1
@@ -49,43 +49,78 @@ def _version(pkg: str) -> str:
 class RunDir:
     root: Path
     cfg: RunConfig
+    lock: runlock.RunLock | None = field(default=None, init=False, repr=False)
+    took_over: runlock.Holder | None = field(default=None, init=False, repr=False)
 
     @property
     def run_id(self) -> str:
         return self.cfg.content_hash()
 
     # ---------------------------------------------------------------- identity
-    def open(self, replace: bool = False) -> bool:
-        """Create or reopen the run directory; returns True when resuming.
-
-        A directory holding another run's data is refused (its files are never
-        overwritten); with replace=True it is moved aside to <root>.old-<time>.
-        """
+    def _other_run(self) -> str | None:
+        """What the directory holds when it is not this run: 'run <id>', 'files ...', or None."""
+        entries = [p for p in self.root.iterdir() if p.name != runlock.LOCK_NAME] if self.root.is_dir() else []
+        if not entries:
+            return None
+        other = None
         run_json = self.root / "run.json"
-        if self.root.exists() and any(self.root.iterdir()):
-            other = None
-            if run_json.exists():
-                try:
-                    other = json.loads(run_json.read_text()).get("run_id")
-                except json.JSONDecodeError:
-                    other = "unreadable"
-            if other == self.run_id:
-                self._make_dirs()
-                return True
-            what = f"run {other}" if other else "files that are not a cloth_render run"
-            if not replace:
-                raise RunDirError(
-                    f"{self.root}: output directory holds {what}, not this config's run {self.run_id}; "
-                    f"choose another --out, or pass --replace to move the old data aside")
-            aside = self.root.with_name(f"{self.root.name}.old-{time.strftime('%Y%m%d-%H%M%S')}")
-            self.root.rename(aside)
+        if run_json.exists():
+            try:
+                other = json.loads(run_json.read_text()).get("run_id")
+            except json.JSONDecodeError:
+                other = "unreadable"
+        if other == self.run_id:
+            return None
+        return f"run {other}" if other else "files that are not a cloth_render run"
+
+    def open(self, replace: bool = False, n: int | None = None) -> bool:
+        """Lock, then create or reopen the run directory; returns True when resuming.
+
+        A directory holding another run's data is refused before anything is written (its
+        files are never overwritten); with replace=True it is moved aside to <root>.old-<time>.
+        A directory another live coordinator holds raises runlock.RunLockedError naming it;
+        `self.took_over` is what a dead holder left (the lock itself died with it).
+        """
+        what = self._other_run()
+        if what and not replace:
+            raise RunDirError(
+                f"{self.root}: output directory holds {what}, not this config's run {self.run_id}; "
+                f"choose another --out, or pass --replace to move the old data aside")
+        self.me = runlock.Holder.me(n)
+        self.lock = runlock.RunLock(self.root)
+        self.took_over = self.lock.acquire(self.me)
+        what = self._other_run()        # again, under the lock: nobody else writes now
+        if what and replace:
+            self._move_aside()
+        elif what:
+            self.close()
+            raise RunDirError(f"{self.root}: output directory now holds {what}; choose another --out")
+        resuming = (self.root / "run.json").exists()
         self._make_dirs()
+        if resuming:
+            return True
         info = {"version": RUN_VERSION, "run_id": self.run_id, "seed": self.cfg.run.seed,
                 "created": time.strftime("%Y-%m-%dT%H:%M:%S%z"), "software": software_versions()}
-        shards.atomic_write_bytes(run_json, json.dumps(info, indent=1).encode())
+        shards.atomic_write_bytes(self.root / "run.json", json.dumps(info, indent=1).encode())
         shards.atomic_write_bytes(self.root / "config.yaml",
                                   yaml.safe_dump(self.cfg.to_dict(), sort_keys=False).encode())
         return False
+
+    def _move_aside(self) -> None:
+        # The lock file moves with the directory: lock the new one before letting the old go,
+        # so no other coordinator slips in between; the old data keeps no lock file of ours.
+        aside = self.root.with_name(f"{self.root.name}.old-{time.strftime('%Y%m%d-%H%M%S')}")
+        self.root.rename(aside)
+        old = self.lock
+        self.lock = runlock.RunLock(self.root)
+        self.lock.acquire(self.me)
+        old.release()
+        (aside / runlock.LOCK_NAME).unlink(missing_ok=True)
+
+    def close(self) -> None:
+        """Release the directory (a killed coordinator releases it by dying)."""
+        if self.lock is not None:
+            self.lock.release()
 
     def _make_dirs(self) -> None:
         for sub in ("shards", "staging", "log"):
@@ -171,6 +206,12 @@ class RunDir:
         if changed:
             shards.save_index(self.root, index)
         return done
+
+    def plan(self, n: int) -> None:
+        """Record how many shards this run will publish: readers beside it say how many are missing."""
+        index = shards.load_index(self.root)
+        index["planned"] = {"n": n, "n_shards": self.n_shards(n)}
+        shards.save_index(self.root, index)
 
     def publish(self, entry: dict) -> None:
         index = shards.load_index(self.root)

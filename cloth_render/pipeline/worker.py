@@ -160,6 +160,7 @@ class Worker:
                     else:
                         self.run.stage(i, members)
                         self.samples_done += 1
+                        faults.maybe("staged", index=i)   # a sample is safe on disk, its shard is not packed
                     timing.add("stage", t0)
                     if on_sample:
                         on_sample()

@@ -31,7 +31,8 @@ import torch
 import webdataset as wds
 from torch.utils.data import DataLoader, IterableDataset, get_worker_info
 
-from cloth_render.dataset import shards
+from cloth_render import pathargs
+from cloth_render.dataset import progress, shards
 from cloth_render.dataset.passes import Pass
 
 from train.data import augment
@@ -47,31 +48,57 @@ class DataError(ValueError):
 
 
 # ------------------------------------------------------------------ shard lists
-def resolve_shards(specs: list[str] | str) -> list[str]:
+def resolve_shards(specs: list[str] | str, flag: str = "--data") -> list[str]:
     """Directories (run or cache: DIR/shards/*.tar, else DIR/*.tar), files, globs, URLs, {a..b}."""
     specs = [specs] if isinstance(specs, (str, Path)) else list(specs)
     urls: list[str] = []
     for spec in map(str, specs):
         p = Path(spec)
         if p.is_dir():
-            found = shards.shard_paths(p) or sorted(p.glob("*.tar"))
-            if not found:
-                raise DataError(f"{p}: no shards (expected {p}/shards/shard-*.tar or {p}/*.tar)")
-            urls += [str(f) for f in found]
+            urls += [str(f) for f in dir_shards(p, flag)]
         elif any(c in spec for c in "*?[") and "://" not in spec:
             found = sorted(glob.glob(spec))
             if not found:
                 raise DataError(f"{spec}: pattern matches no shard")
-            urls += found
+            urls += [str(pathargs.existing_file(f, flag)) for f in found]
         else:
             expanded = wds.shardlists.expand_urls(spec)
-            local = [u for u in expanded if ":" not in u.split("/")[0] and not Path(u).exists()]
-            if local:
-                raise DataError(f"{local[0]}: shard not found")
+            local = [u for u in expanded if ":" not in u.split("/")[0]]
+            for u in local:
+                if not Path(u).exists():
+                    raise DataError(f"{u}: shard not found")
+                pathargs.existing_file(u, flag)
             urls += expanded
     if not urls:
         raise DataError("no shards given")
     return urls
+
+
+def dir_shards(p: Path, flag: str = "--data") -> list[Path]:
+    """A run or cache directory's shards: with an index.json only the published ones (a run may
+    still be writing the directory: cloth_render.dataset.progress), else every DIR/*.tar."""
+    pathargs.existing_dir(p, flag)
+    if (p / "index.json").exists():
+        view = progress.progress(p)
+        if not view.published:
+            raise DataError(f"{p}: no published shards yet" + (f" ({view.note()})" if view.note() else ""))
+        return list(view.published)
+    found = sorted(p.glob("*.tar"))
+    if not found:
+        raise DataError(f"{p}: no shards (expected {p}/shards/shard-*.tar or {p}/*.tar)")
+    return found
+
+
+def reader_notes(specs: list[str] | str) -> list[str]:
+    """One line per local run directory that is incomplete or still being written."""
+    specs = [specs] if isinstance(specs, (str, Path)) else list(specs)
+    notes = []
+    for p in map(Path, specs):
+        if p.is_dir() and (p / "index.json").exists():
+            note = progress.progress(p).note()
+            if note:
+                notes.append(note)
+    return notes
 
 
 def count_samples(specs: list[str] | str) -> int | None:

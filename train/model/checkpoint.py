@@ -4,11 +4,26 @@ A checkpoint holds everything the next step depends on, so a resumed run
 computes the same losses as an uninterrupted one: model and optimiser state,
 the step counter, the epoch and how many of its steps were taken (the loader
 skips them undecoded), and the torch RNG states.
+
+Safe to open (docs/training.md "Trust model"): a checkpoint holds only tensors and plain
+data (dict, list, tuple, str, int, float, bool, None; the config as a plain dict, the RNG
+states as uint8 tensors), checked by `save`, and `read` unpickles with
+torch.load(weights_only=True), which rebuilds exactly those and refuses any pickle that
+names a Python callable (os.system, eval, a class) before it is called: a crafted file is
+one CheckpointError, its payload never runs.
+
+Public API, stable for other readers (train.predict, train.evaluate, weight export):
+    read(path, map_location="cpu") -> dict   keys: version, config, step, epoch,
+        step_in_epoch, g, d (state dicts), opt_g, opt_d, rng_cpu, rng_cuda
+    config_of(state) -> TrainConfig          save(...), restore(state, nets)
 """
 
 from __future__ import annotations
 
 import os
+import pickle
+import re
+import warnings
 from pathlib import Path
 
 import torch
@@ -35,6 +50,7 @@ def save(path: str | Path, nets: Nets, cfg, step: int, epoch: int, step_in_epoch
         "rng_cpu": torch.get_rng_state(),
         "rng_cuda": torch.cuda.get_rng_state_all() if torch.cuda.is_available() else None,
     }
+    check_plain(state)
     tmp = path.with_name(f".{path.name}.tmp-{os.getpid()}")
     try:
         torch.save(state, tmp)
@@ -45,14 +61,40 @@ def save(path: str | Path, nets: Nets, cfg, step: int, epoch: int, step_in_epoch
     return path
 
 
+PLAIN = (str, int, float, bool, type(None), torch.Tensor)
+
+
+def check_plain(obj, where: str = "state") -> None:
+    """Refuse to write what read() could not load: anything but tensors and plain containers."""
+    if isinstance(obj, dict):
+        for k, v in obj.items():
+            check_plain(k, f"{where} key")
+            check_plain(v, f"{where}[{k!r}]")
+    elif isinstance(obj, (list, tuple)):
+        for i, v in enumerate(obj):
+            check_plain(v, f"{where}[{i}]")
+    elif not isinstance(obj, PLAIN):
+        raise TypeError(f"checkpoint {where}: {type(obj).__name__} is not plain data; "
+                        f"store it as str/int/float/bool/list/dict or a tensor")
+
+
 def read(path: str | Path, map_location="cpu") -> dict:
+    """Open a checkpoint without running any code it may carry (module docstring)."""
     path = Path(path)
     if not path.exists():
         raise CheckpointError(f"{path}: checkpoint not found")
     try:
-        state = torch.load(path, map_location=map_location, weights_only=False)
-    except Exception as exc:  # torch raises a zoo of pickle/zip errors
-        raise CheckpointError(f"{path}: not a readable checkpoint ({exc})") from exc
+        with warnings.catch_warnings():   # torch warns about a crafted file's pickle protocol: one line is enough
+            warnings.simplefilter("ignore")
+            state = torch.load(path, map_location=map_location, weights_only=True)
+    except pickle.UnpicklingError as exc:   # the weights-only unpickler refused what it was asked to build
+        what = re.search(r"GLOBAL (\S+)", str(exc))
+        why = f"its pickle would call {what.group(1)} on loading" if what else \
+            "its pickle holds more than tensors and plain data"
+        raise CheckpointError(f"{path}: refused: not a plain-data checkpoint: {why}, and nothing of it was run "
+                              f"(train.fit writes only tensors and plain data; docs/training.md, Trust model)") from None
+    except Exception as exc:  # torch raises a zoo of zip/format errors
+        raise CheckpointError(f"{path}: not a readable checkpoint ({str(exc).splitlines()[0]})") from None
     if not isinstance(state, dict) or state.get("version") != VERSION:
         raise CheckpointError(f"{path}: field 'version' is {state.get('version') if isinstance(state, dict) else None!r}, "
                               f"expected {VERSION}")

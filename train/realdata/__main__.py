@@ -9,6 +9,8 @@ from dataclasses import replace
 
 from tqdm import tqdm
 
+from cloth_render import pathargs
+
 from train.evaluation.annotations import AnnotationError
 from train.realdata import classify
 from train.realdata.build import BuildParams, build, classify_items, open_source
@@ -80,6 +82,17 @@ def _min_area(p: argparse.ArgumentParser) -> None:
                    help="drop items smaller than this many pixels (default %(default)s, for 550 px wide photos)")
 
 
+def check_paths(a) -> None:
+    """--source's folder readable, --labels a readable file, build's --out writable, before any work."""
+    kind, sep, path = a.source.partition(":")
+    if sep and path:     # a malformed --source is open_source's one-line error
+        pathargs.existing_dir(path, f"--source {kind}:")
+    if a.labels:
+        pathargs.existing_file(a.labels, "--labels")
+    if a.cmd == "build":
+        pathargs.output_dir(a.out, "--out")
+
+
 def main(argv: list[str] | None = None) -> int:
     p = argparse.ArgumentParser(prog="python -m train.realdata",
                                 description="Real clothing crops {I_real}, single-colour shading {S_real} and "
@@ -110,8 +123,9 @@ def main(argv: list[str] | None = None) -> int:
     f.set_defaults(func=cmd_fit)
     a = p.parse_args(argv)
     try:
+        check_paths(a)
         a.func(a)
-    except (RealDataError, AnnotationError) as e:
+    except (RealDataError, AnnotationError, pathargs.PathError) as e:
         print(f"error: {e}", file=sys.stderr)
         return 2
     return 0
