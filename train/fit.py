@@ -238,6 +238,7 @@ def check_paths(args, out: Path) -> None:
             pathargs.existing_dir(path, flag)
     if args.resume and args.resume != "auto":
         pathargs.existing_file(args.resume, "--resume")
+    data.resolve_shards(args.data)
 
 
 def main(argv=None) -> int:
@@ -248,7 +249,7 @@ def main(argv=None) -> int:
         check_paths(args, out)
         cfg = config_mod.load(args.config, overrides)
         cfg = config_mod.with_data_paths(cfg, args.real_images, args.real_shading)
-    except (ConfigError, pathargs.PathError) as exc:
+    except (ConfigError, pathargs.PathError, data.DataError, shards.ShardError) as exc:
         print(f"error: {exc}", file=sys.stderr)
         return 2
     if args.threads:
