@@ -59,6 +59,19 @@ class Holder:
             return None   # empty (released cleanly) or not ours
 
 
+def busy(root: Path, who: Holder | None) -> str:
+    """The one line a second coordinator exits with."""
+    return (f"{root}: in use by another generate run ({who or 'holder unknown'}); "
+            f"wait for it to finish or stop it, then run this command again")
+
+
+def refuse_if_held(root: Path) -> None:
+    """Fail at once when a live run holds `root` (before seconds of start-up; acquire() decides)."""
+    who = holder(root)
+    if who is not None:
+        raise RunLockedError(busy(Path(root), who))
+
+
 def _busy(exc: OSError) -> bool:
     return exc.errno in (errno.EWOULDBLOCK, errno.EAGAIN, errno.EACCES)
 
@@ -86,10 +99,7 @@ class RunLock:
                     f.close()
                     if not _busy(exc):
                         raise
-                    who = Holder.parse(self.path.read_text(errors="replace"))
-                    raise RunLockedError(f"{self.path.parent}: in use by another generate run "
-                                         f"({who or 'holder unknown'}); wait for it to finish or stop it, "
-                                         f"then run this command again") from None
+                    raise RunLockedError(busy(self.path.parent, Holder.parse(self.path.read_text(errors="replace"))))
                 time.sleep(0.05)
         f.seek(0)
         previous = Holder.parse(f.read().decode(errors="replace"))

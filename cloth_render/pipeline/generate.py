@@ -18,6 +18,7 @@ from pathlib import Path
 from cloth_render import config as config_mod
 from cloth_render import pathargs
 from cloth_render.configio import ConfigError, parse_override
+from cloth_render.dataset import runlock
 from cloth_render.dataset.runlock import RunLockedError
 from cloth_render.dataset.shards import ShardError
 from cloth_render.pipeline import faults
@@ -106,6 +107,7 @@ def open_run(args, cfg):
     All of it happens before anything is written, and a second coordinator on the same
     directory stops here, naming the first (cloth_render/dataset/runlock.py)."""
     out = pathargs.output_dir(args.out or Path("data") / args.config.stem, "--out")
+    runlock.refuse_if_held(out)
     from cloth_render.sample.spec import Libraries
 
     libs = Libraries.load(cfg)      # validates every manifest before anything is written

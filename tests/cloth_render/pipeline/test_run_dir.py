@@ -1,4 +1,5 @@
 import json
+import os
 
 import pytest
 
@@ -73,3 +74,22 @@ def test_pack_refuses_incomplete_shard(tmp_path):
     with pytest.raises(RunDirError, match="neither staged nor rejected"):
         run.pack(0, 3)
     assert not run.shard_path(0).exists()
+
+
+def test_open_holds_the_directory_and_replace_takes_the_lock_along(tmp_path):
+    from cloth_render.dataset import runlock
+
+    out = tmp_path / "out"
+    first = RunDir(out, cfg())
+    first.open(n=6)
+    assert runlock.holder(out).n == 6
+    with pytest.raises(runlock.RunLockedError, match=f"pid {os.getpid()}"):
+        RunDir(out, cfg()).open()                 # a second coordinator, even in this process
+    first.close()
+    other = RunDir(out, cfg(**{"render.samples": 2}))
+    other.open(replace=True)
+    aside = [p for p in tmp_path.iterdir() if p.name.startswith("out.old-")]
+    assert len(aside) == 1 and not (aside[0] / "run.lock").exists() and (aside[0] / "run.json").exists()
+    assert runlock.holder(out).pid == os.getpid() and runlock.holder(aside[0]) is None
+    other.close()
+    assert runlock.holder(out) is None
