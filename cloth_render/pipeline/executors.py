@@ -238,7 +238,9 @@ def _ray_shard(cfg_dict: dict, out_dir: str, sid: int, n: int) -> dict:
     if key not in _RAY_WORKER:
         _RAY_WORKER.clear()
         _RAY_WORKER[key] = Worker(cfg, Path(out_dir))
-    return _RAY_WORKER[key].run_shard(sid, n)
+    entry = _RAY_WORKER[key].run_shard(sid, n)
+    entry["ray_node"] = ray.get_runtime_context().get_node_id()   # which machine made it (index.json)
+    return entry
 
 
 class RayExecutor:

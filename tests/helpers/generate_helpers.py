@@ -5,6 +5,7 @@ from __future__ import annotations
 import os
 import subprocess
 import sys
+import tarfile
 from pathlib import Path
 
 from cloth_render import config
@@ -39,8 +40,26 @@ def dataset(out: Path) -> dict[str, dict[str, bytes]]:
     return got
 
 
-def same_pixels(a: Path, b: Path) -> None:
+def exactly_once(out: Path) -> int:
+    """Every sample once: no tar member twice in any shard, no key in two shards, index agrees.
+    Returns the number of samples."""
+    seen: dict[str, str] = {}
+    for path in shards.shard_paths(out):
+        with tarfile.open(path) as tar:
+            names = tar.getnames()
+        assert len(names) == len(set(names)), f"{path.name}: a member twice"
+        for key in {n.split(".", 1)[0] for n in names}:
+            assert key not in seen, f"{key} in {seen.get(key)} and {path.name}"
+            seen[key] = path.name
+    index = shards.load_index(out)
+    assert index["n_samples"] == len(seen) and index.get("n_rejected", 0) == 0
+    return len(seen)
+
+
+def same_pixels(a: Path, b: Path, n: int) -> None:
+    """Both runs hold the same n samples (none rejected) with byte-equal passes."""
     da, db = dataset(a), dataset(b)
+    assert len(da) == n, f"{a}: {len(da)} samples, expected {n}"
     assert sorted(da) == sorted(db)
     for key in da:
         for m in da[key]:

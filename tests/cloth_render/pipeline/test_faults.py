@@ -11,7 +11,7 @@ import pytest
 
 from cloth_render.dataset import shards
 from cloth_render.dataset.passes import Pass
-from tests.helpers.generate_helpers import dataset, generate, same_pixels
+from tests.helpers.generate_helpers import dataset, exactly_once, generate, same_pixels
 
 pytestmark = [pytest.mark.blender, pytest.mark.slow]
 
@@ -37,7 +37,8 @@ def test_crashing_worker_is_replaced_and_its_shard_retried(ref, tmp_path):
     assert (tmp_path / "fired").exists()
     retries = [e for e in events(tmp_path / "out") if e["event"] == "shard_retry"]
     assert retries and "worker died" in retries[0]["reason"] and retries[0]["shard"] == 1
-    same_pixels(out, tmp_path / "out")
+    assert exactly_once(tmp_path / "out") == 4          # every sample published, none rejected
+    same_pixels(out, tmp_path / "out", n=4)
 
 
 def test_hung_worker_is_killed_after_the_timeout(ref, tmp_path):
@@ -46,7 +47,7 @@ def test_hung_worker_is_killed_after_the_timeout(ref, tmp_path):
     r = generate(tmp_path / "out", 4, "--set", "run.shard_timeout_s=25", cache=cache, env_extra=faults(rule))
     assert r.returncode == 0, r.stdout + r.stderr
     assert any(e["event"] == "shard_retry" and "hung" in e["reason"] for e in events(tmp_path / "out"))
-    same_pixels(out, tmp_path / "out")
+    same_pixels(out, tmp_path / "out", n=4)
 
 
 def test_shard_that_always_fails_is_reported_and_the_rest_published(ref, tmp_path):
@@ -74,7 +75,10 @@ def test_kill_minus_9_of_one_worker_mid_run(ref, tmp_path):
         os.kill(int(w), signal.SIGKILL)
     out_text, _ = p.communicate(timeout=600)
     assert p.returncode == 0, out_text
-    same_pixels(out, tmp_path / "out")
+    retries = [e for e in events(tmp_path / "out") if e["event"] == "shard_retry"]
+    assert len(retries) == 1 and "worker died (exit code -9)" in retries[0]["reason"], retries
+    assert exactly_once(tmp_path / "out") == 4
+    same_pixels(out, tmp_path / "out", n=4)
 
 
 def test_exploded_drape_is_rejected_logged_and_replaced(ref, tmp_path):
@@ -139,4 +143,4 @@ def test_full_disk_stops_cleanly_and_resumes_after_space_is_freed(ref, small_dis
     assert r.returncode == 0, r.stdout + r.stderr
     for name, data in before.items():
         assert (small_disk / "out/shards" / name).read_bytes() == data   # earlier shards untouched
-    same_pixels(out, small_disk / "out")
+    same_pixels(out, small_disk / "out", n=4)

@@ -3,12 +3,13 @@
 import json
 import os
 import signal
+import socket
 import time
 
 import numpy as np
 import pytest
 
-from cloth_render.dataset import intrinsics, shards
+from cloth_render.dataset import shards
 from cloth_render.dataset.passes import Pass
 from tests.helpers.generate_helpers import dataset, generate
 
@@ -20,6 +21,20 @@ def reference(reference_run):
     return reference_run
 
 
+def events(out):
+    return [json.loads(line) for line in (out / "log/events.jsonl").read_text().splitlines()]
+
+
+def assert_cycles_identity(sample) -> None:
+    """The identity on Cycles' own float32 passes, measured by the worker before storage.
+
+    The stored triple keeps it by construction (shading is re-derived as image / albedo), so
+    checking the stored passes proves nothing about the renderer; this number does. The worker
+    rejects above 1e-3; Cycles gives ~1e-7 (README "Exactness")."""
+    err = sample.meta["identity"]["max_rel_error_float32"]
+    assert err < 1e-5, err
+
+
 def test_run_writes_exact_readable_shards(reference):
     out, _ = reference
     data = dataset(out)
@@ -28,12 +43,14 @@ def test_run_writes_exact_readable_shards(reference):
         s = shards.decode_sample(key, members)
         p = s.passes
         assert p[Pass.IMAGE].shape == (64, 64, 3) and p[Pass.SEGMENTATION].dtype == np.uint8
-        rep = intrinsics.check(p[Pass.IMAGE], p[Pass.ALBEDO], p[Pass.SHADING], p[Pass.ALPHA])
-        assert rep.ok and rep.n_foreground > 100, rep.reason()
+        assert (p[Pass.ALPHA] > 0.5).sum() > 100
+        assert_cycles_identity(s)
         assert {1, 2} <= set(np.unique(p[Pass.SEGMENTATION]))         # skin and a garment
         assert s.meta["spec"]["key"] == key and 10 <= len(s.meta["spec"]["variant"]["lighting"]["points"]) <= 20
     index = json.loads((out / "index.json").read_text())
-    assert index["n_samples"] == 4 and not any((out / "staging").iterdir())
+    assert index["n_samples"] == 4 and index["n_rejected"] == 0 and not any((out / "staging").iterdir())
+    # no render of Cycles failed the identity (a "stored:" reject would be the half rounding's)
+    assert not [e for e in events(out) if e["event"] == "render_rejected" and not e["reason"].startswith("stored")]
     summary = (out / "log/last_summary.txt").read_text()
     assert "samples written : 4 of 4" in summary
 
@@ -43,6 +60,7 @@ def test_same_seed_same_pixels_from_a_fresh_simulation(reference, tmp_path):
     r = generate(tmp_path / "again", 2, cache=tmp_path / "fresh-cache")   # re-simulates the drape
     assert r.returncode == 0, r.stdout + r.stderr
     a, b = dataset(out), dataset(tmp_path / "again")
+    assert len(b) == 2 and set(b) <= set(a)     # the first two indices of the same run
     for key in b:
         for member in (f"{key}.image.exr", f"{key}.albedo.exr", f"{key}.shading.exr", f"{key}.seg.png"):
             assert a[key][member] == b[key][member], member
@@ -55,11 +73,15 @@ def test_kill_minus_9_then_resume_gives_the_uninterrupted_dataset(reference, tmp
     deadline = time.monotonic() + 600
     while time.monotonic() < deadline and not list(staging.glob("*.tar")) and p.poll() is None:
         time.sleep(0.2)
+    second = generate(tmp_path / "out", 4, cache=cache)     # one coordinator per directory
+    assert second.returncode == 2 and len(second.stderr.strip().splitlines()) == 1, second.stderr
+    assert f"in use by another generate run (host {socket.gethostname()}, pid {p.pid}, started " in second.stderr
     os.killpg(p.pid, signal.SIGKILL)            # coordinator and its workers, mid-run
     p.wait()
     r = generate(tmp_path / "out", 4, cache=cache)
     assert r.returncode == 0, r.stdout + r.stderr
     assert "resuming" in r.stdout
+    assert f"took over the lock left by a generate run that is gone (host {socket.gethostname()}, pid {p.pid}" in r.stdout
     a, b = dataset(out), dataset(tmp_path / "out")
     assert sorted(a) == sorted(b)
     for key in a:
@@ -106,5 +128,18 @@ def test_a_top_over_a_bottom_renders_both_layers(tmp_path):
         assert [g["garment_type"] for g in garments] == ["shorts", "tshirt"]
         p = s.passes
         assert {1, 2, 3} <= set(np.unique(p[Pass.SEGMENTATION]))      # skin, shorts, t-shirt
-        rep = intrinsics.check(p[Pass.IMAGE], p[Pass.ALBEDO], p[Pass.SHADING], p[Pass.ALPHA])
-        assert rep.ok, rep.reason()
+        assert_cycles_identity(s)
+
+
+def test_a_dress_renders(tmp_path):
+    # the one-piece garment: hangs from the shoulders, open at the hem, its own gates
+    r = generate(tmp_path / "dress", 2, "--set", "garments.types=[dress]", cache=tmp_path / "cache")
+    assert r.returncode == 0, r.stdout + r.stderr
+    data = dataset(tmp_path / "dress")
+    assert len(data) == 2
+    for key, members in data.items():
+        s = shards.decode_sample(key, members)
+        assert [g["garment_type"] for g in s.meta["spec"]["drape"]["outfit"]["garments"]] == ["dress"]
+        seg = s.passes[Pass.SEGMENTATION]
+        assert (seg == 2).sum() > 100 and (seg == 1).any()            # the dress, and skin beside it
+        assert_cycles_identity(s)

@@ -1,0 +1,186 @@
+"""Soak: one worker over thousands of smoke samples; nothing may grow.
+
+    python benchmarks/soak.py --n 2000                       # the full soak (issue 17)
+    python benchmarks/soak.py --n 200 --renders-per-drape 10 # a shorter check
+
+Runs the real generator (`python -m cloth_render.generate`, smoke config, one worker, drape
+prefetch on, no worker recycling) with its own TMPDIR, and after every published shard reads
+from /proc: RSS and open file descriptors of the worker, of its drape side process and of
+the coordinator; the size of the temporary files (the run's TMPDIR plus Blender's per-frame
+/dev/shm/cloth_render_* folders). Staging (finished samples of the shard in flight, at most
+one shard) is reported beside them. Then `validate` checks the whole output.
+
+Verdict: every quantity at sample 100 against its highest value after it, flat when that is
+within 10 % (temporary files: within 10 % or 1 MiB, since 10 % of nothing is nothing), the
+worker was never replaced, and validate finds 0 problems. Exit code 0 when all hold.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import os
+import subprocess
+import sys
+import tempfile
+import time
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parents[1]
+sys.path.insert(0, str(ROOT))
+
+FLAT = 0.10
+TEMP_SLACK = 2 ** 20
+BASE_AT = 100
+
+
+def children(pid: int) -> list[int]:
+    out = []
+    for task in Path(f"/proc/{pid}/task").glob("*"):
+        try:
+            out += [int(c) for c in (task / "children").read_text().split()]
+        except OSError:
+            pass
+    return out
+
+
+def cmdline(pid: int) -> str:
+    try:
+        return Path(f"/proc/{pid}/cmdline").read_bytes().replace(b"\0", b" ").decode(errors="replace")
+    except OSError:
+        return ""
+
+
+def probe(pid: int | None) -> tuple[float, int]:
+    """(RSS MiB, open fds) of a live process, (nan, -1) if it is gone."""
+    if pid is None:
+        return float("nan"), -1
+    try:
+        status = Path(f"/proc/{pid}/status").read_text()
+        rss = next(int(line.split()[1]) for line in status.splitlines() if line.startswith("VmRSS:")) / 1024
+        return rss, len(os.listdir(f"/proc/{pid}/fd"))
+    except (OSError, StopIteration):
+        return float("nan"), -1
+
+
+def tree_size(*roots: Path) -> int:
+    total = 0
+    for root in roots:
+        for dirpath, _, files in os.walk(root):
+            for f in files:
+                try:
+                    total += os.lstat(os.path.join(dirpath, f)).st_size
+                except OSError:
+                    pass   # removed while we looked: a frame's EXR, a renamed shard
+    return total
+
+
+def worker_pids(coordinator: int) -> tuple[int | None, int | None]:
+    """The rendering worker (a spawned child of the coordinator) and its drape side process."""
+    worker = next((c for c in children(coordinator) if "spawn_main" in cmdline(c)), None)
+    side = next((c for c in children(worker) if "spawn_main" in cmdline(c)), None) if worker else None
+    return worker, side
+
+
+def sample_row(done: int, coord: int, tmpdir: Path, staging: Path, t0: float) -> dict:
+    worker, side = worker_pids(coord)
+    w_rss, w_fds = probe(worker)
+    s_rss, s_fds = probe(side)
+    c_rss, c_fds = probe(coord)
+    shm = [p for p in Path("/dev/shm").glob("cloth_render_*")] if Path("/dev/shm").is_dir() else []
+    return {"samples": done, "t_s": round(time.monotonic() - t0, 1), "worker_pid": worker,
+            "worker_rss_mb": w_rss, "worker_fds": w_fds, "side_rss_mb": s_rss, "side_fds": s_fds,
+            "coordinator_rss_mb": c_rss, "coordinator_fds": c_fds,
+            "temp_bytes": tree_size(tmpdir, *shm), "staging_bytes": tree_size(staging)}
+
+
+def published(out: Path) -> int:
+    """Samples and rejects in published shards (index.json is replaced atomically)."""
+    try:
+        index = json.loads((out / "index.json").read_text())
+    except (OSError, ValueError):
+        return 0
+    return sum(s["n"] + len(s.get("rejected", [])) for s in index.get("shards", {}).values())
+
+
+def soak(args, base: Path) -> list[dict]:
+    out, tmpdir = base / "out", base / "tmp"
+    tmpdir.mkdir(parents=True, exist_ok=True)
+    cmd = [sys.executable, "-m", "cloth_render.generate", "--config", str(ROOT / "pipelines/smoke.yaml"),
+           "--n", str(args.n), "--out", str(out), "--workers", "1", "--no-progress",
+           "--set", f"drape.cache_dir={base / 'cache'}", "--set", "run.recycle_after=0"]
+    if args.renders_per_drape:
+        cmd += ["--set", f"run.renders_per_drape={args.renders_per_drape}"]
+    env = dict(os.environ, TMPDIR=str(tmpdir), PYTHONPATH=str(ROOT))
+    env.setdefault("ANNY_CACHE_DIR", str(ROOT / ".cache/anny"))
+    rows, last, t0 = [], -1, time.monotonic()
+    with open(base / "generate.log", "w") as log:
+        p = subprocess.Popen(cmd, cwd=ROOT, env=env, stdout=log, stderr=subprocess.STDOUT)
+        while p.poll() is None:
+            done = published(out)
+            if done != last:
+                rows.append(sample_row(done, p.pid, tmpdir, out / "staging", t0))
+                last = done
+                r = rows[-1]
+                print(f"{r['samples']:6d} {r['t_s']:8.0f} s  worker {r['worker_rss_mb']:7.1f} MiB {r['worker_fds']:4d} fds"
+                      f"  side {r['side_rss_mb']:7.1f} MiB {r['side_fds']:4d} fds  coordinator {r['coordinator_rss_mb']:6.1f}"
+                      f" MiB {r['coordinator_fds']:4d} fds  temp {r['temp_bytes'] / 2 ** 20:6.2f} MiB"
+                      f"  staging {r['staging_bytes'] / 2 ** 20:6.2f} MiB", flush=True)
+            time.sleep(args.poll_s)
+    if p.returncode != 0:
+        sys.exit(f"generate failed (exit {p.returncode}); see {base / 'generate.log'}")
+    return rows
+
+
+def verdict(rows: list[dict]) -> tuple[list[str], bool]:
+    """Lines comparing sample BASE_AT with the highest value after it, and whether all are flat."""
+    at = next((r for r in rows if r["samples"] >= BASE_AT and r["worker_pid"]), None)
+    if at is None:
+        return [f"no row at or after sample {BASE_AT}: run with a larger --n"], False
+    after = [r for r in rows if r["samples"] > at["samples"] and r["worker_pid"]]
+    lines, ok = [], True
+    for key, unit in (("worker_rss_mb", "MiB"), ("worker_fds", "fds"), ("side_rss_mb", "MiB"), ("side_fds", "fds"),
+                      ("coordinator_rss_mb", "MiB"), ("coordinator_fds", "fds"), ("temp_bytes", "bytes")):
+        vals = [r[key] for r in after if r[key] == r[key] and r[key] >= 0]
+        if not vals:
+            continue
+        hi, base = max(vals), at[key]
+        slack = max(FLAT * base, TEMP_SLACK if key == "temp_bytes" else 0)
+        flat = hi <= base + slack
+        ok &= flat
+        rel = f"{100 * (hi - base) / base:+.1f} %" if base else "n/a"
+        lines.append(f"{key:19s} at sample {at['samples']}: {base:10.1f} {unit}; highest after: {hi:10.1f} "
+                     f"({rel})  {'flat' if flat else 'GROWS'}")
+    pids = {r["worker_pid"] for r in rows if r["worker_pid"]}
+    lines.append(f"worker processes seen: {len(pids)} (1 = never replaced)")
+    return lines, ok and len(pids) == 1
+
+
+def main() -> int:
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("--n", type=int, default=2000, help="samples (the soak asks for at least 2000)")
+    ap.add_argument("--renders-per-drape", type=int, default=0, help="0 = the smoke config's value")
+    ap.add_argument("--dir", type=Path, default=None, help="work directory (default: a temporary one, removed)")
+    ap.add_argument("--json", type=Path, default=None, help="write every row and the verdict here")
+    ap.add_argument("--poll-s", type=float, default=1.0)
+    args = ap.parse_args()
+    with tempfile.TemporaryDirectory(prefix="cloth_soak_") as d:
+        base = args.dir or Path(d)
+        t0 = time.monotonic()
+        rows = soak(args, base)
+        from cloth_render.dataset import validate
+
+        problems, stats = validate.validate(base / "out", progress=False)
+        lines, flat = verdict(rows)
+        lines.append(f"validate: {stats.get('samples', 0)} samples in {stats.get('shards', 0)} shards, "
+                     f"{len(problems)} problem(s)")
+        lines.append(f"wall time {time.monotonic() - t0:.0f} s for {args.n} samples")
+        print("\n".join(lines))
+        if args.json:
+            args.json.write_text(json.dumps({"n": args.n, "rows": rows, "verdict": lines,
+                                             "ok": flat and not problems}, indent=1))
+    return 0 if flat and not problems else 1
+
+
+if __name__ == "__main__":
+    sys.exit(main())
