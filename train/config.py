@@ -66,6 +66,9 @@ class DataConfig:
 
 @dataclass(frozen=True)
 class OptimConfig:
+    # adam: the paper's. sgd (plain, no momentum): each update is -lr * gradient, so a run's
+    # weights show its gradients directly (the DDP test compares them across world sizes).
+    optimizer: Literal["adam", "sgd"] = "adam"
     lr: float = bounded(3e-4, 0.0)
     lr_d: Optional[float] = None           # discriminator lr; None = lr
     beta1: float = bounded(0.9, 0.0, 1.0)

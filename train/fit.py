@@ -44,9 +44,13 @@ def build_nets(cfg, rt: Runtime) -> steps.Nets:
     g = g.to(rt.device, memory_format=rt.memory_format)
     d = d.to(rt.device, memory_format=rt.memory_format)
     o = cfg.optim
-    opt_g = torch.optim.Adam(g.parameters(), o.lr, betas=(o.beta1, o.beta2), weight_decay=o.weight_decay)
-    opt_d = torch.optim.Adam(d.parameters(), o.lr_d or o.lr, betas=(o.beta1, o.beta2), weight_decay=o.weight_decay)
-    return steps.Nets(g, d, opt_g, opt_d)
+    return steps.Nets(g, d, optimiser(g, o, o.lr), optimiser(d, o, o.lr_d or o.lr))
+
+
+def optimiser(net: torch.nn.Module, o, lr: float) -> torch.optim.Optimizer:
+    if o.optimizer == "sgd":
+        return torch.optim.SGD(net.parameters(), lr, weight_decay=o.weight_decay)
+    return torch.optim.Adam(net.parameters(), lr, betas=(o.beta1, o.beta2), weight_decay=o.weight_decay)
 
 
 def wrap_ddp(nets: steps.Nets, rt: Runtime, adversarial: bool) -> None:

@@ -8,6 +8,12 @@ hook's arguments. Actions: crash (os._exit), hang (sleep for ever), raise
 (InjectedFault), nan (poison the arrays passed in). `once_file` makes a rule fire
 only while that file does not exist (it is created when the rule fires), so a
 retried shard succeeds. Unset, every hook is a dictionary lookup and nothing else.
+
+Hooks: drape / drape_result (group, attempt; the side process), sample (index, before its
+render), pixels (index, attempt), staged (index, after the sample is safe on disk), publish
+(shard, in the coordinator: the shard's tar is in place, index.json does not list it yet).
+Workers of a Ray node read the rules from that node's environment, so one node can be given
+faults the others do not have.
 """
 
 from __future__ import annotations

@@ -11,6 +11,7 @@ from __future__ import annotations
 
 import json
 import os
+import shutil
 import signal
 import socket
 import subprocess
@@ -49,12 +50,33 @@ def descendants(pid: int) -> list[int]:
     return out
 
 
-def kill_tree(pid: int) -> None:
-    for p in descendants(pid):
+def comm(pid: int) -> str:
+    try:
+        return Path(f"/proc/{pid}/comm").read_text().strip()
+    except OSError:
+        return ""
+
+
+def alive(pid: int) -> bool:
+    """Running, not a zombie (a killed node's orphans wait for init to reap them)."""
+    try:
+        return Path(f"/proc/{pid}/stat").read_text().rsplit(")", 1)[1].split()[0] not in ("Z", "X")
+    except (OSError, IndexError):
+        return False
+
+
+def kill_tree(pid: int) -> list[int]:
+    """SIGKILL pid and all below it at once; return them once none runs any more."""
+    pids = descendants(pid)
+    for p in pids:
         try:
             os.kill(p, signal.SIGKILL)
         except ProcessLookupError:
             pass
+    deadline = time.monotonic() + 60      # SIGKILL is delivered asynchronously
+    while any(alive(p) for p in pids) and time.monotonic() < deadline:
+        time.sleep(0.1)
+    return pids
 
 
 @dataclass
@@ -67,15 +89,6 @@ class Node:
 
     def processes(self) -> list[int]:
         return descendants(self.proc.pid)
-
-    def raylet(self) -> int | None:
-        for p in self.processes():
-            try:
-                if Path(f"/proc/{p}/comm").read_text().strip() == "raylet":
-                    return p
-            except OSError:
-                pass
-        return None
 
 
 @dataclass
@@ -132,12 +145,13 @@ class LocalCluster:
         seen = json.loads(r.stdout.strip().splitlines()[-1])
         return {n.name: tuple(seen[str(n.node_manager_port)]) for n in self.nodes if str(n.node_manager_port) in seen}
 
-    def kill(self, node: Node) -> list[int]:
-        """Lose the node like a machine: SIGKILL its raylet, its workers and the rest, at once."""
-        pids = node.processes()
+    def kill(self, node: Node) -> dict[int, str]:
+        """Lose the node like a machine: SIGKILL its raylet, its workers and the rest, at once.
+        Returns what was killed, pid -> process name (raylet, ray::_ray_shard, ...)."""
+        names = {p: comm(p) for p in node.processes()}
         kill_tree(node.proc.pid)
         node.proc.wait(timeout=60)
-        return pids
+        return names
 
     def stop(self) -> None:
         for node in self.nodes:
@@ -146,3 +160,4 @@ class LocalCluster:
                 node.proc.wait(timeout=60)
             except subprocess.TimeoutExpired:
                 pass
+            shutil.rmtree(node.temp_dir, ignore_errors=True)

@@ -114,19 +114,24 @@ def _torchrun(args, out):
 
 
 def test_two_process_gloo_ddp_step_equals_the_whole_batch(runs, tmp_path):
-    common = ["--config", "smoke", "--data", str(runs / "twelve"), "--max-steps", "1",
-              "--set", "loss.lambda_ad=0", "--set", "data.workers=0"]
+    # Plain SGD: the update is -lr * gradient, so equal updates mean equal gradients. (Adam's first
+    # step is ~lr * sign(g) and Adam is blind to a constant gradient scale: a sum-instead-of-mean
+    # over ranks would pass with it.)
+    common = ["--config", "smoke", "--data", str(runs / "twelve"), "--max-steps", "1", "--set", "loss.lambda_ad=0",
+              "--set", "data.workers=0", "--set", "optim.optimizer=sgd", "--set", "optim.lr=0.1"]
     proc = _torchrun([*common, "--set", "data.batch_size=2"], tmp_path / "ddp")
     assert proc.returncode == 0, proc.stderr[-3000:]
     torch.set_num_threads(1)
-    single = config.load("smoke", ["loss.lambda_ad=0", "data.workers=0", "data.batch_size=4", "optim.max_steps=1"])
+    single = config.load("smoke", ["loss.lambda_ad=0", "data.workers=0", "data.batch_size=4", "optim.max_steps=1",
+                                   "optim.optimizer=sgd", "optim.lr=0.1"])
     fit.fit(single, [str(runs / "twelve")], tmp_path / "one", cpu())
     a = checkpoint.read(tmp_path / "ddp" / "ckpt-last.pt")["g"]
     b = checkpoint.read(tmp_path / "one" / "ckpt-last.pt")["g"]
     init = fit.build_nets(single, cpu()).g.state_dict()
-    assert any(not torch.equal(init[k], b[k]) for k in b)          # the step moved the weights
-    for k in a:   # two ranks x 2 samples, gradients all-reduced == one process x 4 samples
-        torch.testing.assert_close(a[k], b[k], rtol=1e-4, atol=1e-6)
+    moved = {k: b[k] - init[k] for k in b if b[k].is_floating_point()}
+    assert max(float(v.abs().max()) for v in moved.values()) > 1e-3          # the step moved the weights
+    for k, want in moved.items():   # two ranks x 2 samples, gradients all-reduced == one process x 4 samples
+        torch.testing.assert_close(a[k] - init[k], want, rtol=1e-3, atol=1e-6)
 
 
 def test_two_process_gloo_ddp_runs_the_adversarial_step(runs, tmp_path):

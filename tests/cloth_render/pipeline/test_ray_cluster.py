@@ -10,7 +10,7 @@ import time
 import pytest
 
 from tests.helpers.generate_helpers import exactly_once, generate, same_pixels
-from tests.helpers.ray_cluster import LocalCluster
+from tests.helpers.ray_cluster import LocalCluster, alive
 
 pytestmark = [pytest.mark.blender, pytest.mark.slow]
 pytest.importorskip("ray")
@@ -66,8 +66,9 @@ def test_a_node_lost_mid_run_costs_only_time(cluster, reference_run, tmp_path):
     p = generate(tmp_path / "out", 4, *ray_args(cluster), cache=cache, wait=False)
     try:
         wait_for(marker, p, "sample staged on node three")
-        pids = cluster.kill(three)
-        assert three.raylet() is None and not any(os.path.exists(f"/proc/{x}") for x in pids)
+        killed = cluster.kill(three)
+        assert "raylet" in killed.values() and "ray::_ray_shard" in killed.values(), killed
+        assert not any(alive(x) for x in killed)
         out_text, _ = p.communicate(timeout=WAIT_S)
     finally:
         if p.poll() is None:
