@@ -11,7 +11,7 @@ from tqdm import tqdm
 
 from train.evaluation.annotations import AnnotationError
 from train.realdata import classify
-from train.realdata.build import BuildParams, build, classify_items, open_source
+from train.realdata.build import BuildParams, build, classify_items, open_source, parse_photo_range
 from train.realdata.items import ItemParams, extract_items, photo_of
 from train.realdata.labels import Label, read_labels
 from train.realdata.parsing import RealDataError
@@ -48,7 +48,8 @@ def cmd_build(a) -> None:
     labels = read_labels(a.labels) if a.labels else None
     params = BuildParams(items=ItemParams(min_area=a.min_area),
                          classifier=classify.ClassifierParams(threshold=a.threshold))
-    m = build(a.source, a.out, labels, params, limit=a.limit, force=a.force)
+    photos = parse_photo_range(a.photos) if a.photos else None
+    m = build(a.source, a.out, labels, params, limit=a.limit, force=a.force, photos=photos)
     print(json.dumps({"counts": m["counts"], "classifier_vs_labels": m["classifier_vs_labels"],
                       "run_time_s": m["run_time_s"]}, indent=1))
 
@@ -93,6 +94,8 @@ def main(argv: list[str] | None = None) -> int:
     _min_area(b)
     b.add_argument("--threshold", type=float, default=classify.ClassifierParams.threshold,
                    help="classifier score needed for single-colour (default %(default)s)")
+    b.add_argument("--photos", metavar="FIRST-LAST",
+                   help="only photos with ids in this inclusive range, e.g. 0001-0500 (a photo-level split)")
     b.add_argument("--limit", type=int, help="only the first N photos (smoke runs)")
     b.add_argument("--force", action="store_true", help="overwrite an earlier build in --out")
     b.set_defaults(func=cmd_build)

@@ -137,9 +137,29 @@ def _measure(results: list[dict], labels: dict[str, Label]) -> dict:
     return {k: classify.measure(p, t).as_dict() for k, (p, t) in sorted(groups.items())}
 
 
+def parse_photo_range(text: str) -> tuple[str, str]:
+    """`0001-0500` -> ("0001", "0500"): an inclusive range of photo ids (compared as strings of
+    equal length, so zero-padded ids sort the way they read)."""
+    first, sep, last = text.partition("-")
+    first, last = first.strip(), last.strip()
+    if not sep or not first or not last or len(first) != len(last) or first > last:
+        raise RealDataError(f"--photos {text!r}: expected FIRST-LAST with ids of equal length, e.g. 0001-0500")
+    return first, last
+
+
+def select_photos(ids: list[str], photos: tuple[str, str] | None, limit: int | None) -> list[str]:
+    """The photo-level split: only ids inside `photos` (inclusive), then the first `limit`."""
+    if photos is not None:
+        first, last = photos
+        ids = [i for i in ids if len(i) == len(first) and first <= i <= last]
+        if not ids:
+            raise RealDataError(f"--photos {first}-{last}: no photo of the source has an id in that range")
+    return ids[:limit] if limit else ids
+
+
 def build(source_spec: str, out: str | Path, labels: dict[str, Label] | None = None,
           params: BuildParams = BuildParams(), limit: int | None = None, force: bool = False,
-          progress: bool = True) -> dict:
+          progress: bool = True, photos: tuple[str, str] | None = None) -> dict:
     t0 = time.perf_counter()
     source = open_source(source_spec)
     out = Path(out)
@@ -150,7 +170,7 @@ def build(source_spec: str, out: str | Path, labels: dict[str, Label] | None = N
         if d.exists() and force:
             shutil.rmtree(d)
         d.mkdir(parents=True, exist_ok=True)
-    ids = source.ids()[:limit] if limit else source.ids()
+    ids = select_photos(source.ids(), photos, limit)
     records: list[dict] = []
     annotated: dict[str, dict] = {}
     n_small = n_frag = 0
@@ -197,7 +217,8 @@ def build(source_spec: str, out: str | Path, labels: dict[str, Label] | None = N
     counts["overrides_unmatched"] = (sum(i not in known and photo_of(i) in seen for i in labels)
                                      if labels else 0)
     manifest = {
-        "source": {"spec": source_spec, "kind": source.kind},
+        "source": {"spec": source_spec, "kind": source.kind,
+                   "photos": {"first": ids[0], "last": ids[-1], "n": len(ids)} if ids else None},
         "params": asdict(params),
         "counts": counts,
         "classifier_vs_labels": _measure(records, labels) if labels else None,

@@ -145,3 +145,17 @@ def test_cli_builds_and_reports_errors_in_one_line(tmp_path, capsys):
     assert json.loads(capsys.readouterr().out)["counts"]["single_colour"] == 2
     assert main(["build", "--source", f"atr:{src}", "--out", str(tmp_path / "o2")]) == 2
     assert "unknown layout 'atr'" in capsys.readouterr().err
+
+
+def test_photo_range_builds_a_photo_level_split(tmp_path, capsys):
+    src = write_ccp(tmp_path / "ccp")
+    first = build(f"ccp:{src}", tmp_path / "a", params=PARAMS, progress=False, photos=("0001", "0001"))
+    second = build(f"ccp:{src}", tmp_path / "b", params=PARAMS, progress=False, photos=("0002", "0009"))
+    assert first["source"]["photos"] == {"first": "0001", "last": "0001", "n": 1}
+    assert {r["id"].split("_")[0] for r in first["items"]} == {"0001"}
+    assert {r["id"].split("_")[0] for r in second["items"]} == {"0002"}
+    assert not {p.stem for p in (tmp_path / "a/annotated").glob("*.json")} & {
+        p.stem for p in (tmp_path / "b/annotated").glob("*.json")}
+    for bad, why in (("0001", "FIRST-LAST"), ("0009-0001", "FIRST-LAST"), ("0100-0200", "no photo")):
+        assert main(["build", "--source", f"ccp:{src}", "--out", str(tmp_path / "c"), "--photos", bad]) == 2
+        assert why in capsys.readouterr().err
