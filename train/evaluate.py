@@ -111,7 +111,7 @@ def main(argv: list[str] | None = None) -> int:
               "columns": list(columns), "methods": rows}
     csv_path = args.csv or args.out.with_suffix(".csv")
     write_outputs(result, args.out, csv_path)
-    print(format_table(rows, columns))
+    print(format_table(rows, columns + ("s_per_image",)))   # what each method cost per image
     print(f"wrote {args.out} and {csv_path}")
     return 0
 

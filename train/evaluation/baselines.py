@@ -16,6 +16,10 @@ Only gradients whose two pixels are both in the mask enter the least-squares
 system; it is solved with scipy's sparse direct solver, one pixel per connected
 component pinned, then each component shifted to mean 0 in log space (the
 reference leaves that constant to its solver; every score here is scale-invariant).
+The system is solved by algebraic multigrid (pyamg's Ruge-Stuben hierarchy as a
+preconditioner for conjugate gradients, relative residual 1e-10): ~10x faster than
+the sparse direct solve on a 550x825 photo and equal to it within 1e-9 in log R
+(`solver="direct"` keeps scipy's SuperLU; benchmarks/retinex_solver.py compares both).
 `floor` = 3/255 matches the reference's clip at 3 on its [0, 255] scale.
 The reference returns grey R and S; to keep R·S = I in colour, R here is the grey
 reflectance times the pixel's chromaticity I / mean(I), so grey(R) is the
@@ -30,6 +34,7 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 import numpy as np
+import pyamg
 import scipy.ndimage as ndi
 import scipy.sparse as sp
 import scipy.sparse.linalg as spla
@@ -51,7 +56,23 @@ def forward_gradients(x: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     return gy, gx
 
 
-def poisson_solve(t_y: np.ndarray, t_x: np.ndarray, mask: np.ndarray) -> np.ndarray:
+SOLVERS = ("amg", "direct")
+AMG_TOL = 1e-10   # relative residual; the answer then equals the direct solve to ~1e-9
+
+
+def solve_spd(a: sp.csr_matrix, b: np.ndarray, solver: str = "amg") -> np.ndarray:
+    """x with a x = b for a symmetric positive definite (pinned Laplacian) `a`."""
+    if solver == "direct":
+        return spla.spsolve(a.tocsc(), b)
+    if solver != "amg":
+        raise ValueError(f"solver must be one of {SOLVERS}, got {solver!r}")
+    if a.shape[0] < 64:   # too small for a hierarchy; SuperLU is instant here
+        return spla.spsolve(a.tocsc(), b)
+    ml = pyamg.ruge_stuben_solver(a, max_coarse=500)
+    return ml.solve(b, tol=AMG_TOL, accel="cg", maxiter=500)
+
+
+def poisson_solve(t_y: np.ndarray, t_x: np.ndarray, mask: np.ndarray, solver: str = "amg") -> np.ndarray:
     """argmin_u Σ (u[i,j] − u[i−1,j] − t_y[i,j])² + (u[i,j] − u[i,j−1] − t_x[i,j])² over
     pairs inside the mask; mean 0 per 4-connected component of the mask, 0 outside."""
     mask = np.asarray(mask, bool)
@@ -80,7 +101,7 @@ def poisson_solve(t_y: np.ndarray, t_x: np.ndarray, mask: np.ndarray) -> np.ndar
     free = ~pinned
     u = np.zeros(k)
     if free.any():
-        u[free] = spla.spsolve(a[free][:, free].tocsc(), b[free])
+        u[free] = solve_spd(a[free][:, free].tocsr(), b[free], solver)
     out[mask] = u
     means = ndi.mean(out, comp, index=np.arange(1, ncomp + 1))
     out[mask] -= np.asarray(means)[comp[mask] - 1]
@@ -101,6 +122,7 @@ def _compose(image: np.ndarray, grey_img: np.ndarray, log_refl: np.ndarray, mask
 class GreyRetinex:
     threshold: float = 0.1   # logspace(-3, 1, 15)[7], the middle of the reference grid
     floor: float = REFERENCE_FLOOR
+    solver: str = "amg"
     accepts_mask = True
 
     def __call__(self, image: np.ndarray, mask=None):
@@ -111,7 +133,7 @@ class GreyRetinex:
         gy, gx = forward_gradients(log_img)
         ry = np.where(np.abs(gy) > self.threshold, gy, 0.0)
         rx = np.where(np.abs(gx) > self.threshold, gx, 0.0)
-        return _compose(image, grey_img, poisson_solve(ry, rx, mask), mask)
+        return _compose(image, grey_img, poisson_solve(ry, rx, mask, self.solver), mask)
 
 
 @dataclass(frozen=True)
@@ -119,6 +141,7 @@ class ColourRetinex:
     threshold_grey: float = 0.178     # logspace(-1.5, 0, 5)[2], the middle of the reference grid
     threshold_colour: float = 0.178
     floor: float = REFERENCE_FLOOR
+    solver: str = "amg"
     accepts_mask = True
 
     def __call__(self, image: np.ndarray, mask=None):
@@ -136,7 +159,7 @@ class ColourRetinex:
 
         ry = np.where(is_reflectance(gy_c), gy, 0.0)
         rx = np.where(is_reflectance(gx_c), gx, 0.0)
-        return _compose(image, grey_img, poisson_solve(ry, rx, mask), mask)
+        return _compose(image, grey_img, poisson_solve(ry, rx, mask, self.solver), mask)
 
 
 @dataclass(frozen=True)

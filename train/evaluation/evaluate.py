@@ -8,6 +8,7 @@ from __future__ import annotations
 import csv
 import json
 import math
+import time
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Callable
@@ -158,6 +159,7 @@ def evaluate_edge_metric(path: Path, kind: str, methods: list[Method], cfg: metr
                          save_annotations: Path | None = None) -> list[dict]:
     scores = {m.name: [] for m in methods}
     per_item = {m.name: [] for m in methods}
+    seconds = {m.name: 0.0 for m in methods}   # prediction time only (what a method costs)
     total = limit
     if kind == "shards":
         if not shard_files(path):
@@ -197,7 +199,9 @@ def evaluate_edge_metric(path: Path, kind: str, methods: list[Method], cfg: metr
             masks = ann_io.masks(a, srgb8, str(item))
             valid = None
         for m in methods:
+            t0 = time.perf_counter()
             r, s = (albedo, shading) if m.predictor is None else predict(m, image, valid)
+            seconds[m.name] += time.perf_counter() - t0
             sc = metric.score(r, s, image, masks, cfg, valid, albedo)
             scores[m.name].append(sc)
             rec = {"id": key, **sc.as_dict(cfg)}
@@ -212,6 +216,7 @@ def evaluate_edge_metric(path: Path, kind: str, methods: list[Method], cfg: metr
         summary = metric.summarise(scores[m.name], cfg)
         if kind == "shards":
             summary.update({c: _mean(r.get(c, math.nan) for r in per_item[m.name]) for c in GT_COLUMNS})
+        summary["s_per_image"] = seconds[m.name] / max(1, len(per_item[m.name]))
         rows.append({"method": m.name, "summary": summary, "per_item": per_item[m.name]})
     return rows
 
@@ -221,13 +226,16 @@ def evaluate_mit(path: Path, methods: list[Method], input_kind: str, limit: int 
     if not dirs:
         raise EvaluateError(f"--data {path}: no MIT objects (folders with {', '.join(mit.REQUIRED)} .png)")
     per_item = {m.name: [] for m in methods}
+    seconds = {m.name: 0.0 for m in methods}
     for d in tqdm(dirs, desc="evaluate MIT", unit="object"):
         o = mit.load_object(d, input_kind)
         for m in methods:
+            t0 = time.perf_counter()
             if m.predictor is None:
                 r, s = o.reflectance, np.repeat(o.shading[..., None], 3, axis=-1)
             else:
                 r, s = predict(m, o.image, o.mask)
+            seconds[m.name] += time.perf_counter() - t0
             rec = {"id": o.name, "input": o.input_kind,
                    **mit.lmse(o.reflectance, o.shading, r, s, o.mask),
                    "siMSE_R": mit.si_mse(mit.grey(r), mit.grey(o.reflectance), o.mask),
@@ -235,7 +243,8 @@ def evaluate_mit(path: Path, methods: list[Method], input_kind: str, limit: int 
             per_item[m.name].append(rec)
     return [{"method": m.name,
              "summary": {**{c: _mean(r[c] for r in per_item[m.name]) for c in MIT_COLUMNS},
-                         "n_images": len(per_item[m.name])},
+                         "n_images": len(per_item[m.name]),
+                         "s_per_image": seconds[m.name] / max(1, len(per_item[m.name]))},
              "per_item": per_item[m.name]} for m in methods]
 
 

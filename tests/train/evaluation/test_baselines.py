@@ -85,3 +85,24 @@ def test_trivial_baselines():
     mask[1:3] = True
     r, s = bl.GreyAsShading()(image, mask)
     assert (r[~mask] == 0).all() and (r[mask] == 1).all()
+
+
+def test_multigrid_and_direct_solves_agree_on_a_masked_photo_sized_problem():
+    rng = np.random.default_rng(3)
+    h, w = 120, 90
+    mask = np.ones((h, w), bool)
+    mask[40:60, 30:50] = False          # a hole
+    mask[:, 70:72] = False              # and a cut: two components
+    t_y, t_x = rng.normal(0, 0.3, (h, w)), rng.normal(0, 0.3, (h, w))
+    amg = bl.poisson_solve(t_y, t_x, mask, "amg")
+    direct = bl.poisson_solve(t_y, t_x, mask, "direct")
+    assert np.abs(amg - direct).max() < 1e-7
+    assert np.abs(direct).max() > 0.1     # a non-trivial answer
+    image = rng.uniform(0.05, 0.9, (h, w, 3)).astype(np.float32)
+    for cls in (bl.GreyRetinex, bl.ColourRetinex):
+        r1, s1 = cls(solver="amg")(image, mask)
+        r2, s2 = cls(solver="direct")(image, mask)
+        np.testing.assert_allclose(r1, r2, rtol=1e-5, atol=1e-7)
+        np.testing.assert_allclose(s1, s2, rtol=1e-5, atol=1e-7)
+    with pytest.raises(ValueError, match="solver must be one of"):
+        bl.poisson_solve(t_y, t_x, mask, "magic")
