@@ -1,72 +1,159 @@
-"""Seconds per ClothInNet training step on this machine: fp32 vs bf16 autocast + channels_last.
+"""Seconds per training step: real batches (the loaders train.fit uses) vs the same model on
+pre-made tensors (no loader), side by side, for several loader/thread settings.
 
-    python benchmarks/train_step.py                       # clothinnet config, 256^2, batch 8
-    python benchmarks/train_step.py --config unet-clo --modes fp32 bf16-cl bf16 cl
+    python benchmarks/train_step.py --data CACHE --real-images R/I_real --real-shading R/S_real
+    python benchmarks/train_step.py --set run.precision=fp32          # tensors only (no --data)
 
-Runs `train.model.steps.train_step` on random tensors shaped like a real batch
-(synthetic batch, plus I_real / S_real / textured batches when the config is
-adversarial with real positives), so it times the model and the losses, not
-the loader. The first step of each mode is a warm-up and is not timed.
+Each setting runs in its own process (fresh thread pools, as a train.fit run has), times
+`--steps` steps after `--warmup`, and reports wall s/step, the CPU time of the whole process
+tree split into user and system, and ratio = tensors s/step / real s/step: 1.0 means the
+loaders cost nothing; below ~0.85 the run is loader-bound.
 """
 
 from __future__ import annotations
 
 import argparse
-import contextlib
-import functools
+import json
+import os
+import subprocess
 import sys
 import time
 from pathlib import Path
 
-import torch
+ROOT = Path(__file__).resolve().parent.parent
+sys.path.insert(0, str(ROOT))
 
-sys.path.insert(0, str(Path(__file__).resolve().parent.parent))
-
-from train import config
-from train.model import networks as model  # noqa: E402
-from train.model import steps
-
-
-def batch(b: int, size: int, channels: int = 3) -> dict:
-    return {"image": torch.rand(b, channels, size, size), "albedo": torch.rand(b, 3, size, size),
-            "shading": torch.rand(b, 3, size, size) * 2, "mask": torch.ones(b, 1, size, size)}
+# name -> (torch threads, data.workers, data.real_workers)
+SETTINGS = {
+    "old default (2 thr, 2+1 workers)": (2, 2, 1),
+    "2 thr, 1 worker, real in-process": (2, 1, 0),
+    "2 thr, all in-process": (2, 0, 0),
+    "1 thr, all in-process": (1, 0, 0),
+}
 
 
-def time_mode(cfg, mode: str, n: int) -> float:
-    torch.manual_seed(0)
-    fmt = torch.channels_last if "cl" in mode else torch.contiguous_format
-    ac = functools.partial(torch.autocast, "cpu", dtype=torch.bfloat16) if "bf16" in mode else contextlib.nullcontext
-    g, d = model.build(cfg.model)
-    g, d = g.to(memory_format=fmt), d.to(memory_format=fmt)
-    nets = steps.Nets(g, d, torch.optim.Adam(g.parameters(), cfg.optim.lr), torch.optim.Adam(d.parameters(), cfg.optim.lr))
+def tree_cpu() -> tuple[float, float]:
+    """(user, system) CPU seconds of this process and every live or finished child."""
+    ticks = os.sysconf("SC_CLK_TCK")
+    t = os.times()
+    user, sys_ = t.user + t.children_user, t.system + t.children_system
+    for pid in _children(os.getpid()):
+        try:
+            fields = Path(f"/proc/{pid}/stat").read_text().rsplit(")", 1)[1].split()
+            user, sys_ = user + int(fields[11]) / ticks, sys_ + int(fields[12]) / ticks
+        except (OSError, IndexError, ValueError):
+            pass
+    return user, sys_
+
+
+def _children(pid: int) -> list[int]:
+    try:
+        kids = [int(c) for c in Path(f"/proc/{pid}/task/{pid}/children").read_text().split()]
+    except OSError:
+        return []
+    return kids + [g for k in kids for g in _children(k)]
+
+
+def one_setting(a) -> dict:
+    """Runs inside a fresh process: time real-batch steps, then tensor steps, same model."""
+    import torch
+
+    from train import config, fit
+    from train.data import loader as data
+    from train.model import steps
+    from train.model.runtime import setup
+
+    threads, workers, real_workers = a.threads, a.workers, a.real_workers
+    torch.set_num_threads(threads)
+    overrides = list(a.set) + [f"data.workers={workers}", f"data.real_workers={real_workers}"]
+    cfg = config.with_data_paths(config.load(a.config, overrides), a.real_images, a.real_shading)
+    rt = setup("cpu", cfg.run)
+    nets = fit.build_nets(cfg, rt)
+    autocast = rt.autocast()
+    res = {}
+    if a.data:
+        stream = data.ShardStream(data.resolve_shards([a.data]), cfg.data, cfg.run.seed, 0, 1, cfg.loss.mask_threshold)
+        reals = fit.real_streams(cfg, rt, 0)
+        it = fit.batches(cfg, stream, reals, rt)
+        cache = []
+        for i in range(a.warmup + a.steps):
+            if i == a.warmup:
+                t0, c0 = time.perf_counter(), tree_cpu()
+            syn, extra = next(it)
+            steps.train_step(nets, cfg, syn, extra.get("real"), extra.get("real_shading"), extra.get("textured"),
+                             autocast, rt.memory_format)
+            if len(cache) < 1:
+                cache.append((syn, extra))
+        wall, c1 = time.perf_counter() - t0, tree_cpu()
+        res["real"] = {"s_per_step": wall / a.steps, "user": (c1[0] - c0[0]) / a.steps, "sys": (c1[1] - c0[1]) / a.steps}
+        syn, extra = cache[0]
+        del it
+    else:
+        syn, extra = _tensors(cfg)
+    for i in range(a.warmup + a.steps):
+        if i == a.warmup:
+            t0, c0 = time.perf_counter(), tree_cpu()
+        steps.train_step(nets, cfg, syn, extra.get("real"), extra.get("real_shading"), extra.get("textured"),
+                         autocast, rt.memory_format)
+    wall, c1 = time.perf_counter() - t0, tree_cpu()
+    res["tensors"] = {"s_per_step": wall / a.steps, "user": (c1[0] - c0[0]) / a.steps, "sys": (c1[1] - c0[1]) / a.steps}
+    return res
+
+
+def _tensors(cfg) -> tuple[dict, dict]:
+    import torch
     b, size = cfg.data.batch_size, cfg.data.size
+
+    def batch(c=3):
+        return {"image": torch.rand(b, c, size, size), "albedo": torch.rand(b, 3, size, size),
+                "shading": torch.rand(b, 3, size, size) * 2, "mask": torch.ones(b, 1, size, size)}
     real = cfg.adversarial and cfg.loss.ad_positives == "real_shading"
-    args = (batch(b, size), batch(b, size) if real else None, batch(b, size, 1) if real else None,
-            batch(b, size) if real else None)
-    steps.train_step(nets, cfg, *args, autocast=ac, memory_format=fmt)
-    t = time.perf_counter()
-    for _ in range(n):
-        steps.train_step(nets, cfg, *args, autocast=ac, memory_format=fmt)
-    return (time.perf_counter() - t) / n
+    return batch(), ({"real": batch(), "real_shading": batch(1), "textured": batch()} if real else {})
 
 
 def main(argv=None) -> int:
     p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     p.add_argument("--config", default="clothinnet")
-    p.add_argument("--set", action="append", default=[], help="config override, e.g. data.batch_size=4")
-    p.add_argument("--modes", nargs="+", default=["fp32", "bf16-cl"], help="fp32, cl, bf16, bf16-cl")
-    p.add_argument("--steps", type=int, default=2, help="timed steps per mode")
-    p.add_argument("--threads", type=int, default=None)
-    args = p.parse_args(argv)
-    if args.threads:
-        torch.set_num_threads(args.threads)
-    cfg = config.load(args.config, args.set)
-    g = model.UNet(cfg.model)
-    print(f"{args.config}: G {model.n_params(g) / 1e6:.2f} M params, D {model.n_params(model.Discriminator(1, cfg.model.disc_width)) / 1e6:.2f} M, "
-          f"{cfg.data.size}^2, batch {cfg.data.batch_size}, {torch.get_num_threads()} threads")
-    for mode in args.modes:
-        s = time_mode(cfg, mode, args.steps)
-        print(f"{mode:>8}: {s:6.2f} s/step  {1 / s:6.3f} steps/s  {cfg.data.batch_size / s:6.2f} synthetic samples/s")
+    p.add_argument("--set", action="append", default=[], help="config override, e.g. data.size=128")
+    p.add_argument("--data", help="training cache or run dir (omit: tensors only)")
+    p.add_argument("--real-images")
+    p.add_argument("--real-shading")
+    p.add_argument("--steps", type=int, default=10, help="timed steps per setting")
+    p.add_argument("--warmup", type=int, default=3)
+    p.add_argument("--settings", nargs="+", default=list(SETTINGS), help="names of SETTINGS to run")
+    p.add_argument("--_one", action="store_true", help=argparse.SUPPRESS)
+    p.add_argument("--threads", type=int, default=2, help=argparse.SUPPRESS)
+    p.add_argument("--workers", type=int, default=0, help=argparse.SUPPRESS)
+    p.add_argument("--real-workers", type=int, default=0, help=argparse.SUPPRESS)
+    a = p.parse_args(argv)
+    if a._one:
+        print("RESULT " + json.dumps(one_setting(a)))
+        return 0
+    base = [sys.executable, __file__, "--config", a.config, "--steps", str(a.steps), "--warmup", str(a.warmup)]
+    for s in a.set:
+        base += ["--set", s]
+    for k in ("data", "real_images", "real_shading"):
+        if getattr(a, k):
+            base += [f"--{k.replace('_', '-')}", getattr(a, k)]
+    print(f"{a.config} {' '.join(a.set)}: {a.steps} timed steps after {a.warmup} warm-up, per setting")
+    print(f"{'setting':<36}{'real s/step':>12}{'user':>7}{'sys':>7}{'tensors s/step':>16}{'user':>7}{'sys':>7}{'ratio':>7}")
+    for name in a.settings:
+        threads, workers, real_workers = SETTINGS[name]
+        cmd = base + ["--_one", "--threads", str(threads), "--workers", str(workers), "--real-workers", str(real_workers)]
+        env = dict(os.environ, OMP_NUM_THREADS=str(threads))
+        out = subprocess.run(cmd, capture_output=True, text=True, env=env, cwd=ROOT)
+        line = next((ln for ln in out.stdout.splitlines() if ln.startswith("RESULT ")), None)
+        if line is None:
+            print(f"{name:<36} failed: {out.stderr.strip().splitlines()[-1:]}")
+            continue
+        r = json.loads(line[7:])
+        t = r["tensors"]
+        if "real" in r:
+            q = r["real"]
+            print(f"{name:<36}{q['s_per_step']:>12.3f}{q['user']:>7.2f}{q['sys']:>7.2f}"
+                  f"{t['s_per_step']:>16.3f}{t['user']:>7.2f}{t['sys']:>7.2f}{t['s_per_step'] / q['s_per_step']:>7.2f}")
+        else:
+            print(f"{name:<36}{'-':>12}{'':>7}{'':>7}{t['s_per_step']:>16.3f}{t['user']:>7.2f}{t['sys']:>7.2f}")
     return 0
 
 

@@ -41,11 +41,16 @@ from train.evaluation.evaluate import (
 )
 
 
-def load_predictor(path: str):
+def predictor_loader(max_side: int | None = None):
     """clothinnet:CKPT -> the trained generator (torch is imported only when one is asked for)."""
-    from train.predict import Predictor
+    def load(path: str):
+        from train.predict import Predictor
 
-    return Predictor.from_checkpoint(path)
+        return Predictor.from_checkpoint(path, max_side=max_side)
+    return load
+
+
+load_predictor = predictor_loader()
 
 
 def build_parser() -> argparse.ArgumentParser:
@@ -76,6 +81,8 @@ def build_parser() -> argparse.ArgumentParser:
     a.add_argument("--canny-high", type=float, default=c.high)
     a.add_argument("--canny-blur", type=float, default=c.blur_sigma, help="Gaussian σ before Canny")
     a.add_argument("--save-annotations", type=Path, default=None, help="write each sample's auto annotation here")
+    p.add_argument("--max-side", type=int, default=None,
+                   help="clothinnet methods run at most at this size (longer side, px; default: full size)")
     p.add_argument("--mit-input", choices=("auto", "diffuse", "original"), default="auto",
                    help="MIT input image (auto: diffuse if present, as the reference protocol)")
     return p
@@ -96,7 +103,7 @@ def main(argv: list[str] | None = None) -> int:
             raise EvaluateError("--shading-reference ground-truth needs shards (real images have no albedo)")
         auto_cfg = AutoAnnotateConfig(canny=ann_io.CannySettings(args.canny_low, args.canny_high,
                                                                  blur_sigma=args.canny_blur))
-        methods = [make_method(s, load_predictor) for s in args.method]
+        methods = [make_method(s, predictor_loader(args.max_side)) for s in args.method]
         if kind == "mit":
             rows, columns = evaluate_mit(args.data, methods, args.mit_input, args.limit), MIT_COLUMNS
         else:

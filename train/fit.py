@@ -77,6 +77,14 @@ def real_streams(cfg, rt: Runtime, start_step: int) -> dict:
     return out
 
 
+def batches(cfg, stream, reals: dict, rt: Runtime):
+    """(synthetic batch, {real stream: batch}) on the device, for one epoch of `stream`
+    (benchmarks/train_step.py times the loop over exactly this)."""
+    for batch in data.synthetic_loader(stream, cfg.data.workers, pin_memory=rt.device.type == "cuda"):
+        extra = {k: to_device(next(it), rt) for k, it in reals.items()}
+        yield to_device(batch, rt), extra
+
+
 def _widen(t: torch.Tensor) -> torch.Tensor:
     return t.float() if t.is_floating_point() else t
 
@@ -166,9 +174,7 @@ def fit(cfg, shard_specs: list[str], out: Path, rt: Runtime, resume: str | None 
             in_epoch = skip if epoch == epoch0 else 0
             stream.set_position(epoch, in_epoch)
             taken, t_log, n_log = 0, time.perf_counter(), 0
-            for batch in data.synthetic_loader(stream, cfg.data.workers, pin_memory=rt.device.type == "cuda"):
-                extra = {k: to_device(next(it), rt) for k, it in reals.items()}
-                syn = to_device(batch, rt)
+            for syn, extra in batches(cfg, stream, reals, rt):
                 last = steps.train_step(nets, cfg, syn, extra.get("real"), extra.get("real_shading"),
                                         extra.get("textured"), autocast, rt.memory_format)
                 step, in_epoch, taken = step + 1, in_epoch + 1, taken + 1

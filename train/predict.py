@@ -1,6 +1,7 @@
 """Decompose images with a trained ClothInNet checkpoint.
 
     python -m train.predict runs/clothinnet/ckpt-last.pt photo.jpg render.exr --out pred/
+    python -m train.predict --model clothinnet photo.jpg --out pred/      # released weights in models/
 
 writes pred/<stem>.reflectance.exr, <stem>.shading.exr (linear, half) and sRGB
 previews <stem>.reflectance.png, <stem>.shading.png. PNG/JPEG inputs are
@@ -25,7 +26,7 @@ import torch.nn.functional as F
 from tqdm import tqdm
 
 from train.data import imageio
-from train.model import checkpoint
+from train.model import checkpoint, release
 from train.model.networks import UNet
 from train.model.runtime import pick_device
 
@@ -39,10 +40,9 @@ class Predictor:
     @classmethod
     def from_checkpoint(cls, path: str | Path, device: str | torch.device | None = None,
                         bf16: bool = False, max_side: int | None = None) -> "Predictor":
+        """A train.fit checkpoint or a released weights file (models/, train/model/release.py)."""
         dev = pick_device("auto") if device is None else torch.device(device)
-        state = checkpoint.read(path, map_location="cpu")
-        net = UNet(checkpoint.config_of(state).model)
-        net.load_state_dict(state["g"])
+        net, _, _ = release.load_generator(path)
         return cls(net, dev, bf16, max_side)
 
     @torch.inference_mode()
@@ -89,8 +89,11 @@ def write_outputs(out: Path, stem: str, r: np.ndarray, s: np.ndarray) -> list[Pa
 def main(argv=None) -> int:
     p = argparse.ArgumentParser(prog="python -m train.predict", description=__doc__,
                                 formatter_class=argparse.RawDescriptionHelpFormatter)
-    p.add_argument("checkpoint", type=Path, help="a train.fit checkpoint (ckpt-last.pt)")
-    p.add_argument("images", nargs="+", type=Path, help="PNG/JPEG (sRGB) or EXR (linear) images")
+    p.add_argument("inputs", nargs="+", type=Path, metavar="[CHECKPOINT] IMAGE",
+                   help="a train.fit checkpoint (ckpt-last.pt) or release file, then PNG/JPEG (sRGB) or "
+                        "EXR (linear) images; with --model, images only")
+    p.add_argument("--model", help="a released model by name (models/<name>-*.pt: unet-clo, unet-clo-ad, "
+                                   "clothinnet) or path, instead of a CHECKPOINT argument")
     p.add_argument("--out", type=Path, required=True, help="output folder")
     p.add_argument("--linear", action="store_true", help="PNG/JPEG inputs hold linear values (e.g. MIT 16-bit)")
     p.add_argument("--device", default=None, help="cpu, cuda, ... (default: CUDA if present, else CPU)")
@@ -98,8 +101,14 @@ def main(argv=None) -> int:
     p.add_argument("--bf16", action="store_true", help="bf16 autocast (faster on AMX CPUs and GPUs)")
     args = p.parse_args(argv)
     try:
-        pred = Predictor.from_checkpoint(args.checkpoint, args.device, args.bf16, args.max_side)
-        for path in tqdm(args.images, unit="image", disable=len(args.images) < 2):
+        if args.model:
+            model, images = release.resolve_model(args.model), args.inputs
+        elif len(args.inputs) < 2:
+            raise checkpoint.CheckpointError("give a CHECKPOINT and at least one IMAGE, or --model NAME and images")
+        else:
+            model, images = args.inputs[0], args.inputs[1:]
+        pred = Predictor.from_checkpoint(model, args.device, args.bf16, args.max_side)
+        for path in tqdm(images, unit="image", disable=len(images) < 2):
             r, s = pred(imageio.read_linear_rgb(path, linear=args.linear))
             write_outputs(args.out, path.stem, r, s)
     except (checkpoint.CheckpointError, imageio.ImageReadError) as exc:

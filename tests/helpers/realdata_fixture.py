@@ -72,13 +72,17 @@ def photos() -> dict[str, tuple[np.ndarray, np.ndarray]]:
     return {"0001": photo_0001(rng), "0002": photo_0002(rng)}
 
 
-def write_ccp(root: Path) -> Path:
+def write_ccp(root: Path, copies: int = 0) -> Path:
+    """The two fixture photos in CCP's layout; `copies` more ids (0003, 0004, …) repeat them, for
+    photo-level splits that need more photos than two."""
     (root / "photos").mkdir(parents=True)
     (root / "annotations" / "pixel-level").mkdir(parents=True)
     names = np.empty((1, len(NAMES)), dtype=object)
     names[0, :] = NAMES
     scipy.io.savemat(root / "label_list.mat", {"label_list": names})
-    for pid, (img, lab) in photos().items():
+    base = list(photos().values())
+    for i in range(len(base) + copies):
+        pid, (img, lab) = f"{i + 1:04d}", base[i % len(base)]
         # PNG, not JPEG: the tests compare pixels exactly.
         Image.fromarray(img).save(root / "photos" / f"{pid}.png")
         scipy.io.savemat(root / "annotations" / "pixel-level" / f"{pid}.mat", {"groundtruth": lab})

@@ -1,0 +1,89 @@
+"""The table1 experiment end to end at a tiny scale: a few 64² renders, a few steps, a fixture
+CCP folder and MIT object. Every table, figure and file of the report is written; a second run
+skips every stage; the released weights load safely and predict finite, positive outputs."""
+
+import json
+
+import numpy as np
+import pytest
+import torch
+import yaml
+
+from cloth_render.dataset import shards
+from cloth_render.dataset.passes import Pass
+from tests.helpers.intrinsic_scene import write_mit_object
+from tests.helpers.realdata_fixture import write_ccp
+from train import experiment
+from train.model import release
+from train.predict import Predictor
+
+pytestmark = [pytest.mark.blender, pytest.mark.slow]
+
+
+def tiny_config(tmp_path):
+    ccp = write_ccp(tmp_path / "ccp", copies=2)        # photos 0001..0004
+    mit = tmp_path / "mit"
+    y, x = np.mgrid[0:48, 0:40] / 48.0
+    write_mit_object(mit / "blob", np.dstack([0.2 + 0.5 * (x > 0.4)] * 3).astype(np.float32),
+                     (0.3 + 0.7 * y).astype(np.float32), np.ones((48, 40), bool))
+    cfg = {
+        "render": {"config": "pipelines/smoke.yaml", "resolution": 64, "samples": 2, "renders_per_drape": 2,
+                   "shard_size": 2, "set": ["garments.types=[trousers,shorts,skirt]",
+                                            f"drape.cache_dir={tmp_path / 'drapes'}"],
+                   "splits": {"train": {"n": 4, "seed": 11}, "val": {"n": 2, "seed": 12},
+                              "test": {"n": 2, "seed": 13}}},
+        "cache_size": 72,
+        "real": {"source": f"ccp:{ccp}", "labels": None, "train_photos": "0001-0001",
+                 "val_photos": "0002-0002", "test_photos": "0003-0004"},
+        "train": {"steps": 3, "threads": 1,
+                  "set": ["data.size=64", "data.batch_size=2", "data.workers=0", "data.real_workers=0",
+                          "data.shuffle_buffer=4", "model.width=8", "model.depth=3", "model.max_width=32",
+                          "model.disc_width=8", "optim.epochs=100", "run.log_every=1", "run.ckpt_every=2",
+                          "run.image_every=100", "run.precision=fp32", "run.channels_last=false"]},
+        "evaluate": {"mit": str(mit), "max_side": 64},
+        "report": {"qualitative": 2},
+    }
+    path = tmp_path / "tiny.yaml"
+    path.write_text(yaml.safe_dump(cfg))
+    return path
+
+
+def test_table1_runs_end_to_end_resumes_and_releases(tmp_path):
+    cfg = tiny_config(tmp_path)
+    out, docs, models = tmp_path / "run", tmp_path / "docs", tmp_path / "models"
+    args = [str(cfg), "--out", str(out), "--report", str(docs), "--release", str(models)]
+    assert experiment.main(args) == 0
+    # the splits share no drape, the real splits no photo
+    disjoint = json.loads((out / "render/disjoint.json").read_text())
+    assert set(disjoint["drapes"]) == {"train", "val", "test"} and not any(disjoint["shared"].values())
+    train_ids = {p.stem for p in (out / "real/train/annotated").glob("*.json")}
+    test_ids = {p.stem for p in (out / "real/test/annotated").glob("*.json")}
+    assert test_ids and not train_ids & test_ids
+    # every table and figure
+    md = (docs / "results.md").read_text()
+    for heading in ("Real clothing photos", "Synthetic test split", "MIT Intrinsic Images", "Stages and wall time",
+                    "Acc_R^(E_S)", "RegionError_S", "+ Grad constraint (ClothInNet)", "Retinex (colour)"):
+        assert heading in md, heading
+    for fig in ("loss_curves.png", "qualitative.png"):
+        assert (docs / "results" / fig).stat().st_size > 1000
+    synthetic = json.loads((out / "eval/synthetic-test.json").read_text())
+    oracle = next(r for r in synthetic["methods"] if r["method"] == "ground-truth")["summary"]
+    assert oracle["F_R"] == pytest.approx(1.0) and oracle["F_S"] == pytest.approx(1.0)
+    assert oracle["siMSE_R_gt"] == pytest.approx(0.0, abs=1e-9)
+    assert all(r["summary"]["s_per_image"] >= 0 for r in synthetic["methods"])
+    # a second run finds every stage done
+    n_lines = len((out / "stages.jsonl").read_text().splitlines())
+    assert experiment.main(args) == 0
+    rerun = [json.loads(line) for line in (out / "stages.jsonl").read_text().splitlines()[n_lines:]]
+    assert rerun and all(r["status"] == "skipped" for r in rerun)
+    # released weights: fp16, safe to load, and they predict on a rendered sample
+    files = sorted(models.glob("*.pt"))
+    assert [f.name.rsplit("-", 1)[0] for f in files] == ["clothinnet", "unet-clo", "unet-clo-ad"]
+    assert (models / "README.md").exists()
+    sample = next(shards.read_shard(shards.shard_paths(out / "render/test")[0]))
+    for f in files:
+        raw = torch.load(f, weights_only=True)
+        assert all(v.dtype == torch.float16 for v in raw["generator"].values() if v.is_floating_point())
+        assert release.resolve_model(f.name.rsplit("-", 1)[0], models) == f
+        r, s = Predictor.from_checkpoint(f, "cpu")(sample.passes[Pass.IMAGE])
+        assert np.isfinite(r).all() and np.isfinite(s).all() and (r > 0).all() and (s > 0).all()

@@ -1,0 +1,111 @@
+"""The experiment YAML (pipelines/experiments/*.yaml) as validated dataclasses.
+
+Paths are relative to the project root unless absolute. `--paper` applies the file's
+`paper:` list of `key=value` overrides (the paper's scale) before validation, so one file
+defines both scales and every setting once.
+"""
+
+from __future__ import annotations
+
+import copy
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Optional
+
+from cloth_render import configio
+from cloth_render.configio import ConfigError, bounded
+
+PROJECT_ROOT = Path(__file__).resolve().parents[2]
+EXPERIMENT_DIR = PROJECT_ROOT / "pipelines" / "experiments"
+
+
+@dataclass(frozen=True)
+class Split:
+    n: int = bounded(32, 1)
+    seed: int = 0
+
+
+@dataclass(frozen=True)
+class RenderSection:
+    config: str = "pipelines/clointrinsics.yaml"
+    resolution: int = bounded(256, 16, 8192)
+    samples: int = bounded(32, 1, 65536)
+    renders_per_drape: int = bounded(8, 1, 10_000)
+    shard_size: int = bounded(32, 1, 100_000)
+    set: tuple[str, ...] = ()                 # extra cloth_render.generate --set overrides
+    splits: dict[str, Split] = field(default_factory=lambda: {"train": Split(320, 101), "val": Split(32, 202),
+                                                              "test": Split(64, 303)})
+
+    def __post_init__(self):
+        missing = {"train", "val", "test"} - set(self.splits)
+        if missing:
+            raise ValueError(f"render.splits needs train, val and test (missing: {sorted(missing)})")
+        seeds = [s.seed for s in self.splits.values()]
+        if len(set(seeds)) != len(seeds):
+            raise ValueError(f"render.splits: every split needs its own seed, got {seeds}")
+
+
+@dataclass(frozen=True)
+class RealSection:
+    source: str = "ccp:../shared/data/ccp"
+    labels: Optional[str] = "train/realdata/labels/ccp_single_colour.csv"
+    train_photos: str = "0001-0450"
+    val_photos: str = "0451-0500"
+    test_photos: str = "0501-0700"
+
+
+@dataclass(frozen=True)
+class TrainSection:
+    models: tuple[str, ...] = ("unet-clo", "unet-clo-ad", "clothinnet")
+    steps: int = bounded(1500, 1)
+    threads: int = bounded(2, 0, 1024)        # torch threads (0: torch's default)
+    set: tuple[str, ...] = ()                 # train.fit --set overrides, the same for every model
+
+
+@dataclass(frozen=True)
+class EvaluateSection:
+    baselines: tuple[str, ...] = ("retinex", "retinex-color", "image-as-R", "grey-as-S")
+    mit: Optional[str] = "../shared/data/mit_intrinsic"
+    max_side: int = bounded(512, 16, 16384)
+    limit: Optional[int] = None
+
+
+@dataclass(frozen=True)
+class ReportSection:
+    qualitative: int = bounded(6, 1, 50)
+
+
+@dataclass(frozen=True)
+class ExperimentConfig:
+    render: RenderSection = field(default_factory=RenderSection)
+    cache_size: int = bounded(144, 16, 8192)
+    real: RealSection = field(default_factory=RealSection)
+    train: TrainSection = field(default_factory=TrainSection)
+    evaluate: EvaluateSection = field(default_factory=EvaluateSection)
+    report: ReportSection = field(default_factory=ReportSection)
+    paper: tuple[str, ...] = ()               # overrides applied by --paper
+
+    @staticmethod
+    def resolve(path: str | Path) -> Path:
+        p = Path(path)
+        return p if p.is_absolute() else PROJECT_ROOT / p
+
+
+def resolve_path(name: str | Path) -> Path:
+    """A YAML path, or a bare name of pipelines/experiments/<name>.yaml."""
+    p = Path(name)
+    if p.suffix in (".yaml", ".yml") or p.exists():
+        return p
+    return EXPERIMENT_DIR / f"{name}.yaml"
+
+
+def load(name: str | Path, paper: bool = False, overrides: list[str] = ()) -> ExperimentConfig:
+    path = resolve_path(name)
+    data = configio.load_yaml(path) or {}
+    if not isinstance(data, dict):
+        raise ConfigError(path, "", "expected a mapping at the top level")
+    data = copy.deepcopy(data)
+    extra = list(data.get("paper") or []) if paper else []
+    configio.apply_overrides(data, extra + list(overrides))
+    source = f"{path}{' (paper scale)' if paper else ''}{' (with --set overrides)' if overrides else ''}"
+    return configio.from_dict(ExperimentConfig, data, source)

@@ -1,0 +1,211 @@
+"""docs/results.md from an experiment's outputs: the paper's Table 1 layout for the synthetic
+and the real test sets, the MIT LMSE table, stage times, data facts, and the figures.
+
+Everything in the generated file is read from OUT (eval JSONs, stages.jsonl, manifests,
+metrics.jsonl); a hand-written discussion can be appended with `--notes FILE`.
+"""
+
+from __future__ import annotations
+
+import json
+import math
+from pathlib import Path
+
+import numpy as np
+
+from train.evaluation.metric import TABLE1_COLUMNS
+from train.experiments import figures
+from train.experiments.stages import (
+    Plan,
+    checkpoint_of,
+    eval_sets,
+    model_dir,
+    stage_times,
+)
+
+MODEL_LABELS = {"unet-clo": "UNet-CLO", "unet-clo-ad": "+ Ad supervision", "clothinnet": "+ Grad constraint (ClothInNet)"}
+BASELINE_LABELS = {"retinex": "Retinex (grey)", "retinex-color": "Retinex (colour)", "image-as-R": "image as R",
+                   "grey-as-S": "grey as S", "ground-truth": "ground truth"}
+COLUMN_TEX = {"Acc_R^ES": "Acc_R^(E_S)", "Acc_R^ER": "Acc_R^(E_R)", "Acc_S^ER": "Acc_S^(E_R)", "Acc_S^ES": "Acc_S^(E_S)",
+              "F_R": "F_R", "F_S": "F_S", "RegionError_R": "RegionError_R", "RegionError_S": "RegionError_S"}
+
+
+def label(plan: Plan, spec: str) -> str:
+    for m in plan.cfg.train.models:
+        if spec == f"clothinnet:{checkpoint_of(plan.out, m)}":
+            return MODEL_LABELS.get(m, m)
+    return BASELINE_LABELS.get(spec, spec)
+
+
+def fmt(v) -> str:
+    return "–" if v is None or (isinstance(v, float) and not math.isfinite(v)) else f"{v:.4f}"
+
+
+def load_eval(plan: Plan, name: str) -> dict | None:
+    p = plan.out / "eval" / f"{name}.json"
+    return json.loads(p.read_text()) if p.exists() else None
+
+
+def table(plan: Plan, result: dict, columns: tuple, best: dict[str, str] | None = None) -> list[str]:
+    """Markdown rows; `best` marks the best value per column ('max' or 'min') among non-oracle rows."""
+    rows = [r for r in result["methods"]]
+    marks = {}
+    for c, how in (best or {}).items():
+        vals = [(r["summary"].get(c), r["method"]) for r in rows if r["method"] != "ground-truth"]
+        vals = [(v, m) for v, m in vals if v is not None and math.isfinite(v)]
+        if vals:
+            marks[c] = (max if how == "max" else min)(vals)[1]
+    out = ["| method | " + " | ".join(COLUMN_TEX.get(c, c) for c in columns) + " |",
+           "|---|" + "---|" * len(columns)]
+    for r in rows:
+        cells = [(f"**{fmt(r['summary'].get(c))}**" if marks.get(c) == r["method"] else fmt(r["summary"].get(c)))
+                 for c in columns]
+        out.append(f"| {label(plan, r['method'])} | " + " | ".join(cells) + " |")
+    return out
+
+
+def coverage(result: dict, annotated: Path) -> dict:
+    """Photos with E_S / E_R, regions per photo: how much of the real test set the metric sees."""
+    items = result["methods"][0]["per_item"]
+    n = len(items)
+    with_es = sum(math.isfinite(r.get("Acc_R^ES", math.nan)) for r in items)
+    with_er = sum(math.isfinite(r.get("Acc_S^ER", math.nan)) for r in items)
+    regions = [len(json.loads(p.read_text()).get("regions", [])) for p in sorted(annotated.glob("*.json"))]
+    return {"photos": n, "with_E_S": with_es, "with_E_R": with_er,
+            "regions_per_photo": float(np.mean(regions)) if regions else 0.0}
+
+
+def stage_section(plan: Plan) -> list[str]:
+    times = stage_times(plan.out)
+    lines = ["| stage | wall time |", "|---|---|"]
+    for s in plan.stages:
+        if s.name in times:
+            lines.append(f"| {s.name} | {times[s.name] / 60:.1f} min |")
+    lines.append(f"| **total** | **{sum(times.values()) / 60:.1f} min** |")
+    return lines
+
+
+def data_section(plan: Plan) -> list[str]:
+    out, lines = plan.out, []
+    dis = out / "render" / "disjoint.json"
+    r = plan.cfg.render
+    lines.append(f"- Renders: {r.resolution}² / {r.samples} spp, {r.renders_per_drape} renders per drape, "
+                 f"config `{r.config}`; splits " + ", ".join(f"{k} {v.n} (seed {v.seed})" for k, v in r.splits.items()) + ".")
+    if dis.exists():
+        d = json.loads(dis.read_text())
+        lines.append(f"- Drapes per split: {d['drapes']}; drapes (outfit, body, pose) shared between splits: "
+                     f"{d['shared']} (`render/disjoint.json`).")
+    for name, photos in (("train", plan.cfg.real.train_photos), ("val", plan.cfg.real.val_photos),
+                         ("test", plan.cfg.real.test_photos)):
+        m = out / "real" / name / "manifest.json"
+        if m.exists():
+            c = json.loads(m.read_text())["counts"]
+            lines.append(f"- Real {name}: CCP photos {photos}: {c.get('items', '?')} garment items, "
+                         f"{c.get('single_colour', '?')} single-colour, {c.get('annotated_photos', '?')} "
+                         f"weakly annotated photos.")
+    return lines
+
+
+def train_section(plan: Plan) -> list[str]:
+    t = plan.cfg.train
+    lines = [f"- Models: {', '.join(t.models)}; {t.steps} steps each, the same seed; overrides "
+             f"`{' '.join(t.set)}`; {t.threads or 'default'} torch threads."]
+    for m in t.models:
+        mets = figures.read_metrics(model_dir(plan.out, m) / "metrics.jsonl")
+        rate = [r["perf/samples_per_s"] for r in mets[len(mets) // 4:] if "perf/samples_per_s" in r]
+        if rate:
+            bs = next((int(s.split("=")[1]) for s in t.set if s.startswith("data.batch_size=")), 8)
+            lines.append(f"- {m}: {np.median(rate) / bs:.2f} steps/s median ({np.median(rate):.1f} synthetic "
+                         f"samples/s); final L_G {mets[-1].get('L_G', float('nan')):.4f}.")
+    return lines
+
+
+def write(plan: Plan, report_dir: Path, qualitative: list | None, notes: Path | None = None,
+          header: str = "") -> Path:
+    report_dir.mkdir(parents=True, exist_ok=True)
+    figs = report_dir / "results"
+    curves = figures.loss_curves({m: model_dir(plan.out, m) for m in plan.cfg.train.models},
+                                 figs / "loss_curves.png")
+    lines = ["# Results: Table 1 at CPU scale", "", header.strip(), "",
+             "Generated by `python -m train.experiment table1` (train/experiments/report.py) from the run's "
+             "outputs; numbers are per-image means (NaN-free images only, docs/metric.md).", "",
+             "## Stages and wall time", "", *stage_section(plan), "", "## Data", "", *data_section(plan), "",
+             "## Training", "", *train_section(plan), "", f"![loss curves](results/{curves.name})", ""]
+    best = {"Acc_R^ES": "max", "Acc_R^ER": "max", "Acc_S^ER": "max", "Acc_S^ES": "max", "F_R": "max",
+            "F_S": "max", "RegionError_R": "min", "RegionError_S": "min"}
+    sets = eval_sets(plan)
+    for name, title in (("real-test", "Real clothing photos (CCP 0501–0700, weak annotations)"),
+                        ("synthetic-test", "Synthetic test split (renders, auto-annotated from ground truth)"),
+                        ("real-val", "Validation: real (CCP 0451–0500)"),
+                        ("synthetic-val", "Validation: synthetic")):
+        res = load_eval(plan, name)
+        if res is None:
+            continue
+        lines += [f"## {title}", "", *table(plan, res, TABLE1_COLUMNS + ("s_per_image",), best), ""]
+        if res["kind"] == "annotated":
+            c = coverage(res, sets[name][0])
+            lines += [f"Coverage: {c['photos']} photos, E_S in {c['with_E_S']}, E_R in {c['with_E_R']}, "
+                      f"{c['regions_per_photo']:.2f} regions per photo.", ""]
+    mit_res = load_eval(plan, "mit")
+    if mit_res is not None:
+        lines += ["## MIT Intrinsic Images (the four shared objects), LMSE", "",
+                  *table(plan, mit_res, ("LMSE_R", "LMSE_S", "LMSE", "s_per_image"),
+                         {"LMSE_R": "min", "LMSE_S": "min", "LMSE": "min"}), ""]
+    if qualitative:
+        q = figures.qualitative_grid(*qualitative, figs / "qualitative.png")
+        lines += ["## Real test photos", "", "Each row: the photo, then R̂ and Ŝ of each model and of colour "
+                  "Retinex (Ŝ scaled to its own 99th percentile). The first photos of the test split in id "
+                  "order, not picked.", "", f"![qualitative](results/{q.name})", ""]
+    if notes is not None and notes.exists():
+        lines += [notes.read_text().strip(), ""]
+    dest = report_dir / "results.md"
+    dest.write_text("\n".join(lines) + "\n")
+    return dest
+
+
+def release_tag(plan: Plan) -> str:
+    """`s1500w16px128`: steps, generator width, training crop — no '-' (release.resolve_model)."""
+    sets = dict(s.split("=", 1) for s in plan.cfg.train.set if "=" in s)
+    return f"s{plan.cfg.train.steps}w{sets.get('model.width', 'cfg')}px{sets.get('data.size', 'cfg')}"
+
+
+def model_card(plan: Plan, files: dict[str, Path], results_link: str) -> str:
+    """models/README.md: what the released weights are, how they were made, what they cannot do."""
+    from train.experiments.figures import read_metrics
+
+    times = stage_times(plan.out)
+    real = load_eval(plan, "real-test")
+    rows = {r["method"]: r["summary"] for r in real["methods"]} if real else {}
+    lines = ["# Released generators", "",
+             "fp16 state dicts of the three generators of the CPU-scale Table 1 run "
+             f"({results_link}); read with `torch.load(..., weights_only=True)` (no pickled code).", "",
+             "| file | model | steps | training time | size | F_R real | F_S real |", "|---|---|---|---|---|---|---|"]
+    for m, f in files.items():
+        s = rows.get(f"clothinnet:{checkpoint_of(plan.out, m)}", {})
+        steps = read_metrics(model_dir(plan.out, m) / "metrics.jsonl")
+        lines.append(f"| `{f.name}` | {MODEL_LABELS.get(m, m)} | {steps[-1]['step'] if steps else '?'} | "
+                     f"{times.get(f'train:{m}', float('nan')) / 60:.0f} min | {f.stat().st_size / 2**20:.1f} MiB | "
+                     f"{fmt(s.get('F_R'))} | {fmt(s.get('F_S'))} |")
+    r = plan.cfg.render
+    lines += ["", "## Data", "",
+              f"- {r.splits['train'].n} renders of this project's generator at {r.resolution}² / {r.samples} spp "
+              f"(config `{r.config}`, seed {r.splits['train'].seed}), cached at {plan.cfg.cache_size}² and "
+              f"cropped to the training size.",
+              f"- {{I_real}} / {{S_real}} (unet-clo-ad, clothinnet only): CCP photos {plan.cfg.real.train_photos}.",
+              f"- Training overrides: `{' '.join(plan.cfg.train.set)}`; the same seed and step budget for all three.",
+              "", "## Use", "",
+              "```bash",
+              "python -m train.predict --model clothinnet photo.jpg --out pred/",
+              f"python -m train.evaluate --method clothinnet:models/{files.get('clothinnet', Path('clothinnet.pt')).name} "
+              "--data DIR --out results.json",
+              "```", "",
+              "## Limits", "",
+              "- Trained for minutes on a 2-core CPU, on a few hundred low-resolution renders: a demonstration of the "
+              "pipeline and a baseline, not the paper's model (see the paper-scale switch, `--paper`).",
+              "- Trained on 128² crops; on photos it runs at most at the experiment's `evaluate.max_side` "
+              f"({plan.cfg.evaluate.max_side} px, `--max-side`). Far larger inputs see garments at a scale it never saw.",
+              "- Diffuse renders only: speculars, sheen and strong cast shadows of real photos are outside its training "
+              "distribution; outputs are R and S up to a scale each (S is fitted so that R·S matches the input).",
+              "- Trust: the files are plain tensors and config data; load others' `.pt` files only with "
+              "`weights_only=True` (as this project does).", ""]
+    return "\n".join(lines)

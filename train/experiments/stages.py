@@ -1,0 +1,262 @@
+"""The experiment's stages. Each one is skipped when its outputs exist, so re-running the
+command continues where it stopped; each runs the project's own CLIs in a subprocess (their
+own progress bars, resumption and error messages) and its wall time goes to OUT/stages.jsonl.
+
+    OUT/render/{train,val,test}/   generator runs (cloth_render.generate)
+    OUT/render/disjoint.json       drapes (outfit, body, pose) shared between the splits: none expected
+    OUT/cache/train/               the training cache (train.prepare)
+    OUT/real/{train,val,test}/     CCP builds over disjoint photo ranges (train.realdata build --photos)
+    OUT/models/<model>/            train.fit runs; done.json when the step budget is reached
+    OUT/eval/<set>.json            train.evaluate results (synthetic test, real test, MIT, validation)
+"""
+
+from __future__ import annotations
+
+import json
+import subprocess
+import sys
+import time
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Callable
+
+from cloth_render.dataset import shards
+from train.experiments.config import ExperimentConfig
+
+ADVERSARIAL = ("unet-clo-ad", "clothinnet")   # the models that see {I_real} / {S_real}
+
+
+class StageError(RuntimeError):
+    pass
+
+
+@dataclass
+class Stage:
+    name: str
+    done: Callable[[], bool]
+    run: Callable[[], None]
+
+
+@dataclass
+class Plan:
+    cfg: ExperimentConfig
+    out: Path
+    stages: list[Stage] = field(default_factory=list)
+
+    def add(self, name: str, done: Callable[[], bool], run: Callable[[], None]) -> None:
+        self.stages.append(Stage(name, done, run))
+
+
+def log_stage(out: Path, name: str, status: str, seconds: float) -> None:
+    with open(out / "stages.jsonl", "a") as f:
+        f.write(json.dumps({"stage": name, "status": status, "seconds": round(seconds, 1), "t": time.time()}) + "\n")
+
+
+def stage_times(out: Path) -> dict[str, float]:
+    """Wall seconds per stage, summed over the sessions that ran it (resumed stages add up)."""
+    times: dict[str, float] = {}
+    path = out / "stages.jsonl"
+    if path.exists():
+        for line in path.read_text().splitlines():
+            rec = json.loads(line)
+            if rec["status"] in ("done", "interrupted"):
+                times[rec["stage"]] = times.get(rec["stage"], 0.0) + rec["seconds"]
+    return times
+
+
+def run_cmd(stage: str, cmd: list[str], cwd: Path) -> None:
+    print(f"[{stage}] $ {' '.join(cmd)}", file=sys.stderr, flush=True)
+    rc = subprocess.run(cmd, cwd=cwd).returncode
+    if rc != 0:
+        raise StageError(f"stage {stage}: `{' '.join(cmd[1:4])} …` exited with {rc}; fix what it printed "
+                         f"above and run the same experiment command again (finished stages are kept)")
+
+
+def python(*args: str) -> list[str]:
+    return [sys.executable, "-m", *args]
+
+
+# ------------------------------------------------------------------ render
+def n_published(run_dir: Path) -> int:
+    try:
+        return int(shards.load_index(run_dir).get("n_samples", 0))
+    except (shards.ShardError, OSError, ValueError):
+        return 0
+
+
+def drape_ids(run_dir: Path) -> set[str]:
+    """Canonical (outfit, body, pose) of every published sample: what a drape is made of."""
+    ids = set()
+    for path in shards.shard_paths(run_dir):
+        for key, members in shards.iter_shard(path):
+            meta = json.loads(members[f"{key}.json"])
+            d = meta["spec"]["drape"]
+            ids.add(json.dumps({k: d[k] for k in ("outfit", "body", "pose")}, sort_keys=True))
+    return ids
+
+
+def check_disjoint(out: Path, splits: list[str]) -> dict:
+    ids = {s: drape_ids(out / "render" / s) for s in splits}
+    report = {"drapes": {s: len(v) for s, v in ids.items()}, "shared": {}}
+    for i, a in enumerate(splits):
+        for b in splits[i + 1:]:
+            report["shared"][f"{a}&{b}"] = len(ids[a] & ids[b])
+    (out / "render" / "disjoint.json").write_text(json.dumps(report, indent=1))
+    if any(report["shared"].values()):
+        raise StageError(f"{out / 'render/disjoint.json'}: splits share drapes {report['shared']}; "
+                         f"give each split its own render.splits.<name>.seed")
+    return report
+
+
+def add_render(plan: Plan, root: Path) -> None:
+    r = plan.cfg.render
+    for name, split in r.splits.items():
+        run_dir = plan.out / "render" / name
+        cmd = python("cloth_render.generate", "--config", str(plan.cfg.resolve(r.config)), "--out", str(run_dir),
+                     "--n", str(split.n), "--seed", str(split.seed), "--resolution", str(r.resolution),
+                     "--samples", str(r.samples), "--set", f"run.renders_per_drape={r.renders_per_drape}",
+                     "--set", f"run.shard_size={r.shard_size}")
+        for item in r.set:
+            cmd += ["--set", item]
+        plan.add(f"render:{name}", lambda d=run_dir, n=split.n: n_published(d) >= n,
+                 lambda c=cmd, s=f"render:{name}": run_cmd(s, c, root))
+    names = list(r.splits)
+    plan.add("render:disjoint", lambda: (plan.out / "render" / "disjoint.json").exists(),
+             lambda: print(json.dumps(check_disjoint(plan.out, names)), file=sys.stderr))
+    for name in ("train",):   # validation and test are scored on the renders themselves (ground truth)
+        cache = plan.out / "cache" / name
+        cmd = python("train.prepare", str(plan.out / "render" / name), "--size", str(plan.cfg.cache_size),
+                     "--out", str(cache), "--workers", "1")
+        plan.add(f"prepare:{name}", lambda d=cache, n=r.splits[name].n: n_published(d) >= n,
+                 lambda c=cmd, s=f"prepare:{name}": run_cmd(s, c, root))
+
+
+# ---------------------------------------------------------------- real data
+def resolved_source(cfg: ExperimentConfig) -> str:
+    kind, _, path = cfg.real.source.partition(":")
+    return f"{kind}:{cfg.resolve(path)}"
+
+
+def add_real(plan: Plan, root: Path) -> None:
+    rs = plan.cfg.real
+    for name, photos in (("train", rs.train_photos), ("val", rs.val_photos), ("test", rs.test_photos)):
+        dest = plan.out / "real" / name
+        cmd = python("train.realdata", "build", "--source", resolved_source(plan.cfg), "--out", str(dest),
+                     "--photos", photos, "--force")
+        if rs.labels:
+            cmd += ["--labels", str(plan.cfg.resolve(rs.labels))]
+        plan.add(f"real:{name}", lambda d=dest: (d / "manifest.json").exists(),
+                 lambda c=cmd, s=f"real:{name}": run_cmd(s, c, root))
+
+
+# ------------------------------------------------------------------ training
+def model_dir(out: Path, model: str) -> Path:
+    return out / "models" / model
+
+
+def checkpoint_of(out: Path, model: str) -> Path:
+    return model_dir(out, model) / "ckpt-last.pt"
+
+
+def fit_command(plan: Plan, model: str) -> list[str]:
+    t = plan.cfg.train
+    cmd = python("train.fit", "--config", model, "--data", str(plan.out / "cache" / "train"),
+                 "--out", str(model_dir(plan.out, model)), "--resume", "auto", "--max-steps", str(t.steps))
+    if t.threads:
+        cmd += ["--threads", str(t.threads)]
+    if model in ADVERSARIAL:   # UNet-CLO is the paper's renders-only baseline
+        real = plan.out / "real" / "train"
+        cmd += ["--real-images", str(real / "I_real"), "--real-shading", str(real / "S_real")]
+    for item in t.set:
+        cmd += ["--set", item]
+    return cmd
+
+
+def train_done(plan: Plan, model: str) -> bool:
+    p = model_dir(plan.out, model) / "done.json"
+    return p.exists() and json.loads(p.read_text()).get("steps") == plan.cfg.train.steps
+
+
+def add_train(plan: Plan, root: Path) -> None:
+    for model in plan.cfg.train.models:
+        def run(m=model):
+            t0 = time.perf_counter()
+            run_cmd(f"train:{m}", fit_command(plan, m), root)
+            (model_dir(plan.out, m) / "done.json").write_text(json.dumps(
+                {"steps": plan.cfg.train.steps, "seconds_this_session": round(time.perf_counter() - t0, 1)}))
+        plan.add(f"train:{model}", lambda m=model: train_done(plan, m), run)
+
+
+# ---------------------------------------------------------------- evaluation
+def eval_sets(plan: Plan) -> dict[str, tuple[Path, str]]:
+    """name -> (data, kind). Validation sets come first: settings are picked there, never on a test set."""
+    out = plan.out
+    sets = {"synthetic-val": (out / "render" / "val", "shards"),
+            "real-val": (out / "real" / "val" / "annotated", "annotated"),
+            "synthetic-test": (out / "render" / "test", "shards"),
+            "real-test": (out / "real" / "test" / "annotated", "annotated")}
+    if plan.cfg.evaluate.mit:
+        sets["mit"] = (plan.cfg.resolve(plan.cfg.evaluate.mit), "mit")
+    return sets
+
+
+def method_specs(plan: Plan, kind: str) -> list[str]:
+    specs = list(plan.cfg.evaluate.baselines)
+    specs += [f"clothinnet:{checkpoint_of(plan.out, m)}" for m in plan.cfg.train.models]
+    if kind in ("shards", "mit"):
+        specs.append("ground-truth")
+    return specs
+
+
+def eval_done(path: Path, specs: list[str]) -> bool:
+    if not path.exists():
+        return False
+    return [r["method"] for r in json.loads(path.read_text())["methods"]] == specs
+
+
+def add_evaluate(plan: Plan, root: Path) -> None:
+    ev = plan.cfg.evaluate
+    for name, (data, kind) in eval_sets(plan).items():
+        dest = plan.out / "eval" / f"{name}.json"
+        specs = method_specs(plan, kind)
+        cmd = python("train.evaluate", "--data", str(data), "--kind", kind, "--out", str(dest),
+                     "--max-side", str(ev.max_side))
+        for s in specs:
+            cmd += ["--method", s]
+        if ev.limit and kind != "mit":
+            cmd += ["--limit", str(ev.limit)]
+        plan.add(f"evaluate:{name}", lambda p=dest, s=specs: eval_done(p, s),
+                 lambda c=cmd, s=f"evaluate:{name}": run_cmd(s, c, root))
+
+
+def build_plan(cfg: ExperimentConfig, out: Path, root: Path) -> Plan:
+    plan = Plan(cfg, out)
+    add_render(plan, root)
+    add_real(plan, root)
+    add_train(plan, root)
+    add_evaluate(plan, root)
+    return plan
+
+
+def execute(plan: Plan, only: list[str] | None = None) -> dict[str, str]:
+    """Run every stage not yet done (or the `only` prefixes); a failure stops the run."""
+    status = {}
+    todo = [s for s in plan.stages if not only or any(s.name.startswith(o) for o in only)]
+    for i, s in enumerate(todo, 1):
+        if s.done():
+            status[s.name] = "skipped"
+            log_stage(plan.out, s.name, "skipped", 0.0)
+            print(f"[{i}/{len(todo)}] {s.name}: done already, skipped", file=sys.stderr)
+            continue
+        print(f"[{i}/{len(todo)}] {s.name} …", file=sys.stderr, flush=True)
+        t0 = time.perf_counter()
+        try:
+            s.run()
+        except BaseException:
+            log_stage(plan.out, s.name, "interrupted", time.perf_counter() - t0)
+            raise
+        dt = time.perf_counter() - t0
+        log_stage(plan.out, s.name, "done", dt)
+        status[s.name] = "done"
+        print(f"[{i}/{len(todo)}] {s.name}: {dt / 60:.1f} min", file=sys.stderr, flush=True)
+    return status
