@@ -1,0 +1,215 @@
+"""The annotation tool's web app (Starlette): the page from static/ and a small JSON API.
+
+    GET  /                             the page;  GET /static/<name>: its scripts and style
+    GET  /api/photos                   [{id, status, has_annotation}] and the default Canny settings
+    GET  /api/photos/<id>/image        the photo as PNG (the 8-bit sRGB pixels train.evaluate reads)
+    GET  /api/photos/<id>/annotation   the annotation to start from {base, origin, error, version, status}
+    POST /api/photos/<id>/derive       {base, ops, canny?} -> what the metric sees: region ids, E_R, E_S
+                                       (and E_Canny) as run lengths, and the pixel counts
+    POST /api/photos/<id>/save         {base, ops, status, version} -> writes <id>.json (source "human")
+Photos are addressed by the ids the server listed, never by a path. Every request goes through
+security.Guard first. Errors are {"error": message} with 4xx: 422 bad input (the message names the
+file or edit and the field), 409 a save that would overwrite a file it must not, 404 no such photo.
+"""
+
+from __future__ import annotations
+
+import json
+import socket
+import threading
+import time
+from dataclasses import asdict
+from importlib import resources
+
+import uvicorn
+
+from starlette.applications import Starlette
+from starlette.concurrency import run_in_threadpool
+from starlette.requests import Request
+from starlette.responses import JSONResponse, Response
+from starlette.routing import Route
+
+from train.annotation_tool.edits import EditError, Replayer, counts, label_runs, to_annotation
+from train.annotation_tool.security import Guard, allowed_hosts
+from train.annotation_tool.store import ConflictError, PhotoStore, StoreError, UnknownPhoto
+from train.evaluation import annotations as ann
+from train.evaluation.annotation_schema import AnnotationError
+
+MEDIA = {".html": "text/html; charset=utf-8", ".js": "text/javascript; charset=utf-8",
+         ".css": "text/css; charset=utf-8", ".svg": "image/svg+xml"}
+MAX_BODY = 32 * 1024 * 1024
+
+
+def page_assets() -> dict[str, tuple[bytes, str]]:
+    """{file name: (bytes, media type)} of the page, read once from the package data."""
+    folder = resources.files("train.annotation_tool") / "static"
+    out = {}
+    for f in folder.iterdir():
+        suffix = "." + f.name.rsplit(".", 1)[-1]
+        if f.is_file() and suffix in MEDIA:
+            out[f.name] = (f.read_bytes(), MEDIA[suffix])
+    if "index.html" not in out:
+        raise StoreError(f"{folder}: the page (index.html) is missing from the installed package")
+    return out
+
+
+def error(msg: str, status: int) -> JSONResponse:
+    return JSONResponse({"error": msg}, status)
+
+
+class Api:
+    """The endpoints, over one PhotoStore and one edit replayer."""
+
+    def __init__(self, store: PhotoStore):
+        self.store = store
+        self.replayer = Replayer()
+        self.assets = page_assets()
+
+    # ---------------------------------------------------------- helpers
+    def photo_id(self, request: Request) -> str:
+        pid = request.path_params["pid"]
+        self.store.path_of(pid)                 # the only way to a file: an id the server listed
+        return pid
+
+    async def body(self, request: Request) -> dict:
+        try:
+            d = json.loads(await request.body())
+        except (UnicodeDecodeError, json.JSONDecodeError) as exc:
+            raise EditError(f"request body: not JSON ({exc})") from exc
+        if not isinstance(d, dict):
+            raise EditError("request body: must be a JSON object")
+        return d
+
+    def state(self, pid: str, d: dict):
+        base = d.get("base")
+        h, w = self.store.srgb8(pid).shape[:2]
+        return self.replayer.replay(pid, base, d.get("ops", []), h, w,
+                                    f"starting annotation of photo {pid}")
+
+    # ---------------------------------------------------------- pages
+    async def index(self, request: Request) -> Response:
+        return await self.asset_named("index.html")
+
+    async def asset(self, request: Request) -> Response:
+        return await self.asset_named(request.path_params["name"])
+
+    async def asset_named(self, name: str) -> Response:
+        if name not in self.assets:
+            return error(f"no page file {name!r}", 404)
+        data, media = self.assets[name]
+        return Response(data, media_type=media)
+
+    # ---------------------------------------------------------- api
+    async def photos(self, request: Request) -> Response:
+        listing = await run_in_threadpool(self.store.listing)
+        return JSONResponse({"photos": listing, "canny_default": asdict(ann.CannySettings()),
+                             "annotations_dir": str(self.store.annotations_dir)})
+
+    async def image(self, request: Request) -> Response:
+        pid = self.photo_id(request)
+        return Response(await run_in_threadpool(self.store.png, pid), media_type="image/png")
+
+    async def annotation(self, request: Request) -> Response:
+        pid = self.photo_id(request)
+
+        def load():
+            h, w = self.store.srgb8(pid).shape[:2]
+            got = self.store.load(pid)
+            return {"id": pid, "height": h, "width": w, "base": got.base, "origin": got.origin,
+                    "error": got.error, "version": got.version, "status": self.store.status(pid)}
+        return JSONResponse(await run_in_threadpool(load))
+
+    async def derive(self, request: Request) -> Response:
+        pid = self.photo_id(request)
+        d = await self.body(request)
+
+        def compute():
+            state = self.state(pid, d)
+            m = self.replayer.masks(state, self.store.srgb8(pid))
+            out = {"counts": counts(state, m), "labels": label_runs(state.labels),
+                   "e_r": ann.rle_encode(m.e_r)["counts"], "e_s": ann.rle_encode(m.e_s)["counts"]}
+            if d.get("canny"):
+                out["e_canny"] = ann.rle_encode(m.e_canny)["counts"]
+            return out
+        return JSONResponse(await run_in_threadpool(compute))
+
+    async def save(self, request: Request) -> Response:
+        pid = self.photo_id(request)
+        d = await self.body(request)
+
+        def write():
+            state = self.state(pid, d)
+            a = to_annotation(state, self.store.image_field(pid))
+            saved = self.store.save(pid, a, d.get("status", "in progress"), d.get("version"))
+            # The counts of the file as written, read back the way train.evaluate reads it.
+            m = ann.masks(ann.load(self.store.annotation_path(pid)), self.store.srgb8(pid))
+            return {**saved, "counts": counts(state, m)}
+        return JSONResponse(await run_in_threadpool(write))
+
+
+async def on_error(request: Request, exc: Exception) -> Response:
+    if isinstance(exc, UnknownPhoto):
+        return error(f"unknown photo id {exc.args[0]!r}", 404)
+    if isinstance(exc, ConflictError):
+        return error(str(exc), 409)
+    return error(str(exc), 422)
+
+
+def make_app(store: PhotoStore, hosts: frozenset[str], max_body: int = MAX_BODY) -> Guard:
+    api = Api(store)
+    routes = [
+        Route("/", api.index),
+        Route("/static/{name}", api.asset),
+        Route("/api/photos", api.photos),
+        Route("/api/photos/{pid}/image", api.image),
+        Route("/api/photos/{pid}/annotation", api.annotation),
+        Route("/api/photos/{pid}/derive", api.derive, methods=["POST"]),
+        Route("/api/photos/{pid}/save", api.save, methods=["POST"]),
+    ]
+    handlers = {UnknownPhoto: on_error, AnnotationError: on_error, EditError: on_error, StoreError: on_error}
+    return Guard(Starlette(routes=routes, exception_handlers=handlers), hosts, max_body)
+
+
+def bind(host: str, port: int) -> socket.socket:
+    """A listening socket (port 0: a free one), bound before the app exists so it knows its port."""
+    family = socket.AF_INET6 if ":" in host else socket.AF_INET
+    sock = socket.socket(family, socket.SOCK_STREAM)
+    sock.setsockopt(socket.SOL_SOCKET, socket.SO_REUSEADDR, 1)
+    try:
+        sock.bind((host.strip("[]"), port))
+    except OSError as exc:
+        sock.close()
+        raise StoreError(f"--host {host} --port {port}: cannot listen there ({exc.strerror})") from exc
+    sock.listen(64)
+    return sock
+
+
+class Running:
+    """A server on its own thread (tests, scripts); `url` is where the page is; stop() ends it."""
+
+    def __init__(self, store: PhotoStore, host: str = "127.0.0.1", port: int = 0, extra_hosts: tuple = (),
+                 max_body: int = MAX_BODY):
+        self.sock = bind(host, port)
+        self.port = self.sock.getsockname()[1]
+        name = f"[{host}]" if ":" in host else host
+        self.url = f"http://{name}:{self.port}"
+        app = make_app(store, allowed_hosts(host, self.port, extra_hosts), max_body)
+        self.server = uvicorn.Server(uvicorn.Config(app, log_level="warning", lifespan="off"))
+        self.thread = threading.Thread(target=self.server.run, kwargs={"sockets": [self.sock]}, daemon=True)
+        self.thread.start()
+        deadline = time.monotonic() + 30
+        while not self.server.started:
+            if not self.thread.is_alive() or time.monotonic() > deadline:
+                raise StoreError(f"the annotation server on {self.url} did not start")
+            time.sleep(0.02)
+
+    def stop(self) -> None:
+        self.server.should_exit = True
+        self.thread.join(timeout=10)
+        self.sock.close()
+
+    def __enter__(self) -> "Running":
+        return self
+
+    def __exit__(self, *exc) -> None:
+        self.stop()
