@@ -1,8 +1,9 @@
 """Small photos (and annotations of them) for the annotation tool's tests, written into a tmp dir.
 
 Each photo is 120 x 90: a grey background, a red block (x 10..49, y 15..74) and a blue block
-(x 50..99, y 15..74) touching it, under a gentle left-to-right shading ramp, so Canny finds the
-blocks' outlines and the red/blue boundary (a reflectance edge) at x = 49.5.
+(x 50..99, y 15..74) touching it, under a gentle left-to-right shading ramp and a shadow over
+rows 45.. (a shading edge at y = 44.5), so Canny finds the blocks' outlines, the red/blue boundary
+(a reflectance edge) at x = 49.5 and the shadow's edge across both blocks.
 """
 
 from __future__ import annotations
@@ -19,6 +20,7 @@ H, W = 90, 120
 RED = (slice(15, 75), slice(10, 50))
 BLUE = (slice(15, 75), slice(50, 100))
 BOUNDARY_X = 49.5
+SHADOW_FROM = 45
 
 
 def photo(seed: int = 0) -> np.ndarray:
@@ -27,6 +29,7 @@ def photo(seed: int = 0) -> np.ndarray:
     img[RED] = (200, 40, 30)
     img[BLUE] = (30, 60, 190)
     img *= np.linspace(0.8, 1.0, W)[None, :, None]
+    img[SHADOW_FROM:] *= 0.6
     img += np.random.default_rng(seed).normal(0, 1.0, img.shape)
     return np.clip(np.round(img), 0, 255).astype(np.uint8)
 

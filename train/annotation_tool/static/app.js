@@ -25,7 +25,7 @@ class App {
 
   // ------------------------------------------------------------ wiring
   wire() {
-    document.querySelectorAll("[data-tool]").forEach((b) => b.addEventListener("click", () => this.setTool(b.dataset.tool)));
+    document.querySelectorAll("button[data-tool]").forEach((b) => b.addEventListener("click", () => this.setTool(b.dataset.tool)));
     for (const name of ["erase", "snap"]) $(name).addEventListener("change", (e) => { this.settings[name] = e.target.checked; this.tools.draw(); });
     for (const name of Object.keys(this.layersOn)) $(`show-${name}`).addEventListener("change", (e) => this.setLayer(name, e.target.checked));
     $("region-id").addEventListener("change", (e) => this.setRegionId(parseInt(e.target.value, 10) || 1));
@@ -216,7 +216,7 @@ class App {
   // ------------------------------------------------------------ settings
   setTool(t) {
     this.settings.tool = t; this.tools.cancel();
-    document.querySelectorAll("[data-tool]").forEach((b) => b.setAttribute("aria-pressed", String(b.dataset.tool === t)));
+    document.querySelectorAll("button[data-tool]").forEach((b) => b.setAttribute("aria-pressed", String(b.dataset.tool === t)));
     $("stage").dataset.tool = t;
   }
 
