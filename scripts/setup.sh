@@ -19,3 +19,15 @@ if [ ! -f "$stamp" ]; then
   rm -f .venv/.installed-*; touch "$stamp"
 fi
 mkdir -p .cache/anny
+# The annotation page's browser tests drive Debian's chromium through Playwright (Playwright's own
+# browser download needs the internet). Present: nothing to do; missing: apt as root (CI), else a note.
+if [ -z "${CHROMIUM:-}" ] && [ ! -x /usr/bin/chromium ]; then
+  if [ "$(id -u)" = 0 ] && command -v apt-get >/dev/null; then
+    echo "installing chromium (Debian package) for the annotation page's browser tests" >&2
+    apt-get update -qq
+    DEBIAN_FRONTEND=noninteractive apt-get install -y -qq chromium >/dev/null
+  else
+    echo "note: no /usr/bin/chromium: the annotation page's browser tests will be skipped" \
+         "(install Debian's chromium package, or set CHROMIUM=/path/to/chromium)" >&2
+  fi
+fi

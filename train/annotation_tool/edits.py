@@ -33,7 +33,7 @@ NONE = np.iinfo(np.int32).min     # "no region" in a state's label map (any othe
 MAX_OPS = 20000
 MAX_POINTS = 100000               # per edit
 REGION_OPS = ("polygon", "brush")
-OPS = REGION_OPS + ("scribble", "scribble-erase")
+OPS = REGION_OPS + ("scribble", "scribble-erase", "merge")
 
 
 class EditError(ValueError):
@@ -73,14 +73,14 @@ def _width(v, where: str) -> float:
     return float(v)
 
 
-def _region_id(op: dict, where: str) -> int | None:
-    if "id" not in op:
-        raise EditError(f"{where}: field 'id': missing (an integer, or null to erase)")
-    rid = op["id"]
-    if rid is None:
+def _region_id(op: dict, where: str, key: str = "id", nullable: bool = True) -> int | None:
+    if key not in op:
+        raise EditError(f"{where}: field '{key}': missing (an integer{', or null to erase' if nullable else ''})")
+    rid = op[key]
+    if rid is None and nullable:
         return None
     if isinstance(rid, bool) or not isinstance(rid, int) or not NONE < rid <= np.iinfo(np.int32).max:
-        raise EditError(f"{where}: field 'id': must be a 32-bit integer or null, got {rid!r}")
+        raise EditError(f"{where}: field '{key}': must be a 32-bit integer{' or null' if nullable else ''}, got {rid!r}")
     return rid
 
 
@@ -91,6 +91,12 @@ def check_op(op, index: int, h: int, w: int) -> dict:
         got = op.get("op") if isinstance(op, dict) else op
         raise EditError(f"{where}: field 'op': must be one of {list(OPS)}, got {got!r}")
     kind = op["op"]
+    if kind == "merge":
+        extra = sorted(set(op) - {"op", "id", "into"})
+        if extra:
+            raise EditError(f"{where} (merge): field '{extra[0]}': unknown (allowed: ['id', 'into', 'op'])")
+        return {"op": kind, "id": _region_id(op, f"{where} (merge)", "id", False),
+                "into": _region_id(op, f"{where} (merge)", "into", False)}
     allowed = {"op", "points"} | ({"id"} if kind in REGION_OPS else set()) | ({"width"} if kind != "polygon" else set())
     extra = sorted(set(op) - allowed)
     if extra:
@@ -161,7 +167,10 @@ def cut_scribbles(scribbles: tuple, eraser: np.ndarray, width: float) -> tuple:
 def apply_op(state: State, op: dict) -> State:
     """The state after one checked edit (check_op)."""
     h, w = state.labels.shape
-    kind, pts = op["op"], op["points"]
+    kind, pts = op["op"], op.get("points")
+    if kind == "merge":
+        labels = np.where(state.labels == op["id"], np.int32(op["into"]), state.labels)
+        return State(labels, state.scribbles, state.edge_mask, state.canny)
     if kind in REGION_OPS:
         if kind == "polygon":
             idx = ann.region_indices(ann.Region(0, polygons=(tuple(map(tuple, pts)),)), h, w)

@@ -68,6 +68,14 @@ def test_weak_base_round_trips_and_the_eraser_cuts_its_band_and_scribbles():
     assert not m[43:48, 48:52].any() and m[20, 49] and m[70, 50]
 
 
+def test_merge_joins_two_regions():
+    base = weak_annotation()
+    s = replay([{"op": "merge", "id": 2, "into": 1}], base)
+    assert set(np.unique(s.labels)) == {NONE, 1} and (s.labels == 1).sum() == (60 * 90)
+    with pytest.raises(EditError, match=r"edit 0 \(merge\): field 'into': must be a 32-bit integer, got None"):
+        replay([{"op": "merge", "id": 2, "into": None}], base)
+
+
 def test_untouched_scribbles_are_kept_as_drawn():
     far = {"op": "scribble", "width": 2, "points": [[5, 5], [5, 30]]}
     s = replay([far, {"op": "scribble-erase", "width": 4, "points": [[90, 80]]}])

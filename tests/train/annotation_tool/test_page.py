@@ -225,6 +225,14 @@ def test_weak_annotation_as_start_and_open_json(page, served, tmp_path):
     weak, _ = metric_counts(root / "weak" / "p2.json", root / "photos" / "p2.png")
     got = counts(page)
     assert {k: got[k] for k in weak} == weak and "--start-from" in page.inner_text("#message")
+    page.click("#region-list li[data-id='1']")
+    page.click("#region-list li[data-id='2'] button.merge")      # one reflectance split in two
+    idle(page)
+    merged = counts(page)
+    assert merged["nregions"] == 1 and merged["regions"] == got["regions"]
+    page.keyboard.press("Control+z")
+    idle(page)
+    assert counts(page) == got
     page.select_option("#status", "done")
     page.keyboard.press("Control+s")
     idle(page)

@@ -158,9 +158,11 @@ class App {
   async derive() {
     const doc = this.doc;
     this.deriving = true; this.setSync(+1);
+    const t0 = performance.now();
     try {
       const r = await api.derive(doc.id, doc.base, doc.ops.slice(), !this.tools.canny);
       if (doc === this.doc) this.render(r);
+      document.body.dataset.deriveMs = String(Math.round(performance.now() - t0));   // edit -> masks drawn
     } catch (e) { if (doc === this.doc) this.error(e.message); } finally {
       this.deriving = false;
       if (this.pending) { this.pending = false; this.derive(); }
@@ -193,6 +195,13 @@ class App {
       li.append(sw, `id ${id}: ${px} px`);
       li.dataset.id = id; li.classList.toggle("current", Number(id) === this.settings.regionId);
       li.addEventListener("click", () => this.setRegionId(Number(id)));
+      if (Number(id) !== this.settings.regionId) {
+        const m = document.createElement("button");
+        m.className = "merge"; m.textContent = `merge into ${this.settings.regionId}`;
+        m.title = "the two regions have one reflectance (Shift+Alt+click on the photo does the same)";
+        m.addEventListener("click", (e) => { e.stopPropagation(); this.push({ op: "merge", id: Number(id), into: this.settings.regionId }); });
+        li.append(m);
+      }
       list.append(li);
     }
   }

@@ -13,6 +13,7 @@ export const SHORTCUTS = [
   ["E", "toggle erase: the region tools clear regions, the scribble tool cuts E_R", key("e"), (a) => a.toggle("erase")],
   ["N", "new region id (the next region starts a new constant-reflectance region)", key("n"), (a) => a.newId()],
   ["Alt+click", "take the region id under the cursor (add to that region)", null, null],
+  ["Shift+Alt+click", "merge the region under the cursor into the current id (one reflectance split in two)", null, null],
   ["[ / ]", "thinner / wider brush or scribble", (e) => key("[")(e) || key("]")(e),
     (a, e) => a.changeWidth(e.key === "]" ? 1 : -1)],
   ["S", "snap scribbles to the nearest Canny pixel (preview shows the E_R pixels to be)", key("s"), (a) => a.toggle("snap")],

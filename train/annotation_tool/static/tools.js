@@ -14,7 +14,7 @@ export class Tools {
     this.view = view; this.settings = settings; this.commit = commit;
     this.canny = null;            // Uint8Array of E_Canny (from the server), for snapping and preview
     this.labels = null;           // Int32Array region ids, for picking an id with Alt+click
-    this.onPick = () => {};
+    this.onPick = () => {};       // Alt+click: the id under the cursor
     this.polygon = [];            // vertices of the polygon being drawn
     this.stroke = null;           // {points, preview: Set of pixel indices} while dragging
     this.drag = null;             // pan drag
@@ -76,7 +76,7 @@ export class Tools {
     if (this.panning(e)) { this.drag = { x: e.clientX, y: e.clientY }; return; }
     if (e.button !== 0) return;
     const [x, y] = this.snapped(...this.view.toImage(e));
-    if (e.altKey) { this.pick(x, y); return; }
+    if (e.altKey) { this.pick(x, y, e.shiftKey); return; }
     if (this.settings.tool === "polygon") {
       const first = this.polygon[0];
       if (first && this.polygon.length >= 3) {
@@ -133,11 +133,13 @@ export class Tools {
 
   undoVertex() { this.polygon.pop(); this.draw(); }
 
-  pick(x, y) {
+  // Alt+click: take the id under the cursor; Shift+Alt+click: merge that region into the current id.
+  pick(x, y, merge) {
     if (!this.labels) return;
-    const i = Math.round(y) * this.view.w + Math.round(x);
-    const v = this.labels[i];
-    if (v !== undefined && v !== -2147483648) this.onPick(v);
+    const v = this.labels[Math.round(y) * this.view.w + Math.round(x)];
+    if (v === undefined || v === -2147483648) return;
+    if (merge) { if (v !== this.settings.regionId) this.commit({ op: "merge", id: v, into: this.settings.regionId }); }
+    else this.onPick(v);
   }
 
   colour() {

@@ -6,7 +6,7 @@
 import { NONE } from "./api.js";
 
 export const COLOURS = {
-  canny: [255, 236, 64, 230],
+  canny: [255, 236, 64, 170],
   er: [255, 40, 40, 255],
   es: [40, 220, 255, 255],
 };
