@@ -56,6 +56,9 @@ def serve(a) -> int:
     server = Running(store, a.host, a.port, tuple(a.allow_host))
     print(f"annotating {len(store.photos)} photos of {store.photos_dir}, saving to {store.annotations_dir}")
     print(f"open {server.url}/   (Ctrl-C stops the server)", flush=True)
+    if a.host not in ("127.0.0.1", "localhost", "::1"):
+        print(f"warning: listening on {a.host}: anyone who can reach this port can read these photos and "
+              f"write annotations (there is no login)", file=sys.stderr)
     if a.open:
         webbrowser.open(server.url + "/")
     try:

@@ -182,6 +182,14 @@ class PhotoStore:
         validate(d, str(path))
         return d, data
 
+    def _fits(self, photo_id: str, d: dict, path: Path) -> str | None:
+        """Why the annotation cannot be one of this photo (its size), or None."""
+        h, w = self.srgb8(photo_id).shape[:2]
+        if (d["height"], d["width"]) != (h, w):
+            return (f"{path}: field 'height'/'width': annotation is {d['height']}x{d['width']} (HxW), "
+                    f"the photo is {h}x{w}")
+        return None
+
     def load(self, photo_id: str) -> Loaded:
         """The annotation to start from: ANNOTATIONS/<id>.json, else --start-from/<id>.json, else none."""
         own = self.annotation_path(photo_id)
@@ -192,6 +200,10 @@ class PhotoStore:
             except AnnotationError as exc:
                 return Loaded(None, "annotations", f"{exc}. The tool will not overwrite it: fix the file "
                                                    f"or move it away, then reload.", version_of(data))
+            wrong = self._fits(photo_id, d, own)
+            if wrong:      # readable, so a save may replace it (the old version goes to history/)
+                return Loaded(None, "annotations", f"{wrong}; starting blank, saving keeps the old file "
+                                                   f"in {self.tool_dir / 'history'}", version_of(data))
             return Loaded(d, "annotations", None, version_of(data))
         if self.start_from is not None and (self.start_from / f"{photo_id}.json").is_file():
             p = self.start_from / f"{photo_id}.json"
@@ -199,7 +211,8 @@ class PhotoStore:
                 d, _ = self._read_checked(p)
             except AnnotationError as exc:
                 return Loaded(None, "start-from", str(exc), None)
-            return Loaded(d, "start-from", None, None)
+            wrong = self._fits(photo_id, d, p)
+            return Loaded(None if wrong else d, "start-from", wrong, None)
         return Loaded(None, "none", None, None)
 
     # ------------------------------------------------------------ saving

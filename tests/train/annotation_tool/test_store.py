@@ -76,6 +76,14 @@ def test_stale_version_and_broken_file_are_not_overwritten(st):
     assert broken.read_text().endswith('"height": 90') and st.history("p1") == []
 
 
+def test_an_annotation_of_another_size_is_reported_and_kept_when_replaced(st):
+    write_json(st.annotation_path("p0"), ann.to_dict(ann.Annotation(5, 5, "human")))
+    got = st.load("p0")
+    assert got.base is None and "annotation is 5x5 (HxW), the photo is 90x120; starting blank" in got.error
+    st.save("p0", human(), "in progress", got.version)
+    assert json.loads(st.history("p0")[0].read_text())["height"] == 5
+
+
 def test_invalid_annotation_writes_nothing(st, monkeypatch):
     bad = ann.Annotation(H, W, "human", (ann.Region(1, polygons=(((0, 0), (500, 0), (0, 5)),)),))
     with pytest.raises(ann.AnnotationError, match=r"p0.json: field 'regions\[0\].polygons\[0\]\[1\]'"):
