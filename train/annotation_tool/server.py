@@ -191,7 +191,8 @@ class Running:
                  max_body: int = MAX_BODY):
         self.sock = bind(host, port)
         self.port = self.sock.getsockname()[1]
-        name = f"[{host}]" if ":" in host else host
+        # A wildcard address is no name a browser can use: the page is then at the loopback name.
+        name = {"0.0.0.0": "127.0.0.1", "::": "[::1]", "[::]": "[::1]"}.get(host, f"[{host}]" if ":" in host else host)
         self.url = f"http://{name}:{self.port}"
         app = make_app(store, allowed_hosts(host, self.port, extra_hosts), max_body)
         self.server = uvicorn.Server(uvicorn.Config(app, log_level="warning", lifespan="off"))

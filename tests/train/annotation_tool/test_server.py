@@ -2,6 +2,7 @@
 
 import http.client
 import json
+import urllib.request
 
 import pytest
 
@@ -138,6 +139,14 @@ def test_derive_returns_the_metrics_masks(server):
     m = ann.masks(ann.from_dict(got["base"]), photo(1))
     assert r["counts"]["e_r"] == m.e_r.sum() and r["counts"]["e_s"] == m.e_s.sum()
     assert ann.rle_decode({"size": [H, W], "counts": r["e_canny"]}).sum() == m.e_canny.sum()
+
+
+def test_a_wildcard_address_prints_a_url_its_guard_accepts(tmp_path):
+    write_photos(tmp_path / "photos", 1)
+    with Running(PhotoStore(tmp_path / "photos"), host="0.0.0.0") as s:
+        assert s.url.startswith("http://127.0.0.1:")
+        with urllib.request.urlopen(s.url + "/api/photos", timeout=30) as r:
+            assert r.status == 200
 
 
 def test_allowed_hosts():
