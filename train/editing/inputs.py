@@ -206,17 +206,22 @@ def _seg_mask(subject: Subject, seg: str) -> np.ndarray:
 
 
 def texture_texels(texture_id: str, manifest: str | Path | None = None) -> np.ndarray:
-    """Linear RGB pixels of a texture of the database (cloth_render/textures), for its palette."""
-    from cloth_render.textures import ManifestError, load_library, texels
+    """Linear RGB pixels of a texture of the database (cloth_render/textures), for its palette.
+
+    A procedural texture whose PNG is not built yet is rendered in memory from its manifest
+    entry (the same pixels `python -m cloth_render.textures build` writes, before 8-bit rounding).
+    """
+    from cloth_render.textures import ManifestError, load_library, registry, texels
     from cloth_render.textures.colour import srgb8_to_linear
 
     try:
-        library = load_library(manifest)
-        entry = library.by_id(texture_id)
+        entry = load_library(manifest).by_id(texture_id)
+        if entry.source == "procedural" and not entry.path.is_file():
+            return registry.render_linear(entry.family, entry.params, entry.seed, entry.size).astype(np.float32)
         pixels = texels(entry)
     except KeyError as exc:
         raise EditError(f"--texture {texture_id!r}: {exc.args[0]}") from None
-    except (ManifestError, FileNotFoundError, OSError) as exc:
+    except (ManifestError, OSError, ValueError) as exc:
         raise EditError(f"--texture {texture_id!r}: {exc}") from None
     if pixels.dtype == np.uint8:
         return srgb8_to_linear(pixels) if entry.colour_space == "sRGB" else pixels.astype(np.float32) / 255.0

@@ -11,7 +11,7 @@ after Wu et al. (2011, shading-based refinement). Here, with the camera frame of
    (normals n(h) from its derivatives, so they always belong to a surface), minimised by
    Gauss-Newton:
 
-       Σ_p (s(n_p(h)) − Ŝ_p)²  +  λ_smooth Σ_p (Δh)_p²  +  λ_prior Σ_p (h_p − h⁰_p)²
+       Σ_p (s(n_p(h)) − Ŝ_p)²  +  λ_smooth Σ_p (Δh)_p²  +  λ_prior Σ_p |∇h_p − ∇h⁰_p|²
 
    (Δ the 5-point Laplacian inside the mask; each linearised step is one sparse direct solve).
    Ŝ is divided by its mean first, so the weights do not depend on the exposure of the photo or
@@ -34,13 +34,17 @@ import scipy.sparse.linalg as spla
 from train.editing import sh
 
 
+PIN = 1e-6   # weight on |h − h⁰|²: fixes the height's free constant, nothing else
+
+
 @dataclass(frozen=True)
 class RefineParams:
     """Weights in pixel units at the working size (relighting.WORK_SIZE); chosen on the rendered
     folded garment of tests/helpers/garment_scene.py for the lowest re-shading error under a new
-    light. More rounds let the light and normals drift together (measured: worse)."""
-    smooth: float = 0.03         # λ_smooth on the height's Laplacian (curvature)
-    prior: float = 1e-3          # λ_prior on the height's distance to the silhouette prior
+    light, and on an analytic sphere for not leaving a right prior (a prior on heights instead of
+    slopes did: 4.7° -> 9.4°). More rounds let light and normals drift together (measured: worse)."""
+    smooth: float = 0.01         # λ_smooth on the height's Laplacian (curvature)
+    prior: float = 0.03          # λ_prior on the slopes' distance to the silhouette prior's
     rounds: int = 2              # light / normals alternations
     gauss_newton_steps: int = 6  # linearised height updates per round
 
@@ -74,13 +78,13 @@ def silhouette_prior(mask: np.ndarray) -> np.ndarray:
     out = np.zeros(mask.shape + (3,), np.float32)
     out[..., 2] = 1.0
     if mask.any():
-        dx, dy, _ = _difference_matrices(mask)
+        dx, dy, _ = difference_matrices(mask)
         h = silhouette_height(mask)[mask]
         out[mask] = normals_of_height(dx @ h, dy @ h)
     return out
 
 
-def _difference_matrices(mask: np.ndarray) -> tuple[sp.csr_matrix, sp.csr_matrix, sp.csr_matrix]:
+def difference_matrices(mask: np.ndarray) -> tuple[sp.csr_matrix, sp.csr_matrix, sp.csr_matrix]:
     """Sparse d/dcol, d/drow (central inside, one-sided at the mask's edge) and the 5-point
     Laplacian over the mask's pixels (k x k each; neighbours outside the mask are left out)."""
     h, w = mask.shape
@@ -133,13 +137,13 @@ def _gauss_newton_step(h: np.ndarray, target: np.ndarray, light: np.ndarray, h0:
     g = np.einsum("kjc,j->kc", sh.basis_gradient(n), light)            # ds/dn, (k, 3)
     # dn/dhx = (−1, 0, 0)/ρ − n hx/ρ², dn/dhy = (0, 1, 0)/ρ − n hy/ρ²
     gn = np.einsum("kc,kc->k", g, n)
-    a = (-g[:, 0] - gn * hx / rho) / rho
-    b = (g[:, 1] - gn * hy / rho) / rho
-    jac = sp.diags(a) @ dx + sp.diags(b) @ dy
+    jac = sp.diags((-g[:, 0] - gn * hx / rho) / rho) @ dx + sp.diags((g[:, 1] - gn * hy / rho) / rho) @ dy
     r = sh.basis(n) @ light - target
-    reg = p.smooth * (lap.T @ lap)
-    lhs = (jac.T @ jac + reg + p.prior * sp.identity(len(h))).tocsc()
-    rhs = -(jac.T @ r + reg @ h + p.prior * (h - h0))
+    smooth = p.smooth * (lap.T @ lap)
+    # The prior acts on slopes (= normals), plus a whisker on h itself to pin the free constant.
+    prior = p.prior * (dx.T @ dx + dy.T @ dy) + PIN * sp.identity(len(h))
+    lhs = (jac.T @ jac + smooth + prior).tocsc()
+    rhs = -(jac.T @ r + smooth @ h + prior @ (h - h0))
     return h + spla.spsolve(lhs, rhs)
 
 
@@ -157,7 +161,7 @@ def refine(shading: np.ndarray, mask: np.ndarray, prior: np.ndarray | None = Non
     grey = s.mean(axis=-1) if s.ndim == 3 else s
     target = grey[mask] / max(float(grey[mask].mean()), 1e-12)
     h0 = (silhouette_height(mask) if prior is None else np.asarray(prior, np.float64))[mask]
-    ops = _difference_matrices(mask)
+    ops = difference_matrices(mask)
     h = h0.copy()
     light = sh.fit_values(target, normals_of_height(ops[0] @ h, ops[1] @ h))
     for _ in range(params.rounds):
