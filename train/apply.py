@@ -75,9 +75,10 @@ def cmd_recolour(a) -> dict:
         colour, label = None, a.texture
         palette = texture_palette(inputs.texture_texels(a.texture, a.textures), a.palette_size)
     method = method_of(a.method)
+    brightness = a.brightness if a.brightness != "auto" else "absolute" if method.predictor is None else "median"
     d = edits.decompose(subject, method, mask)
     out = edits.recolour_subject(subject, d, mask, colour=colour, palette=palette,
-                                 brightness=a.brightness, label=label)
+                                 brightness=brightness, label=label)
     return {**out.info, "written": [str(p) for p in edits.write(out, a.out, subject.name)]}
 
 
@@ -91,7 +92,7 @@ def cmd_relight(a) -> dict:
 
 
 def cmd_figures(a) -> dict:
-    return docs_figures.make_all(method_of(a.method), a.ccp, a.photos.split(","), a.out, a.resolution)
+    return docs_figures.make_all(method_of(a.method), a.ccp, a.photos.split(","), a.out, a.resolution, a.samples)
 
 
 def _common(p: argparse.ArgumentParser) -> None:
@@ -118,8 +119,9 @@ def build_parser() -> argparse.ArgumentParser:
     r.add_argument("--texture", help="texture id of the database: its palette, mapped by R's structure")
     r.add_argument("--palette-size", type=int, default=2, help="colours taken from --texture (default 2)")
     r.add_argument("--textures", type=Path, default=None, help="texture manifest (default textures/manifest.yaml)")
-    r.add_argument("--brightness", choices=BRIGHTNESS, default="absolute",
-                   help="absolute: R is albedo; median: the garment's median pixel shows the colour")
+    r.add_argument("--brightness", choices=("auto",) + BRIGHTNESS, default="auto",
+                   help="absolute: R is albedo; median: the garment's median pixel shows the colour; "
+                        "auto (default): absolute for ground-truth, median for predictors (their scale is arbitrary)")
     r.set_defaults(func=cmd_recolour)
     lt = sub.add_parser("relight", help="normals + SH light from S, re-shaded under new lights")
     _common(lt)
@@ -133,7 +135,9 @@ def build_parser() -> argparse.ArgumentParser:
     f.add_argument("--ccp", type=Path, required=True, help="Clothing Co-Parsing root (photos/, annotations/)")
     f.add_argument("--photos", default=",".join(docs_figures.PHOTOS), help="CCP photo ids, comma-separated")
     f.add_argument("--resolution", type=int, default=docs_figures.RENDER_RESOLUTION,
-                   help="render size of the ground-truth scene (px)")
+                   help="render size of the ground-truth scene (px, default %(default)s)")
+    f.add_argument("--samples", type=int, default=docs_figures.RENDER_SAMPLES,
+                   help="Cycles samples per pixel of the ground-truth scene (default %(default)s)")
     f.add_argument("--out", type=Path, required=True, help="folder for the PNGs and results.json")
     f.set_defaults(func=cmd_figures)
     return p

@@ -3,8 +3,11 @@
 Recolour: the photo (check garment, light A) recoloured to reference_scene.TARGET with the ground
 truth decomposition — and, if given, a predictor's, its Ŝ scaled to the true shading's median
 (a decomposition's scale is arbitrary) — against a re-render whose garment albedo is TARGET;
-the naive hue shift is the baseline. The shading of the two renders differs by the light
-the garment bounces onto itself (its colour changed): `interreflection_change` says by how much.
+the naive hue shift is the baseline. The true shading differs between the two renders by the
+light the garment bounces onto itself (its colour changed) and by Monte Carlo noise:
+`shading_change_*` give the relative change, raw and after a 2-px blur inside the garment (which
+removes most noise and keeps the smooth interreflection), beside the same numbers for the photo
+rendered again with another seed (noise alone).
 
 Relight: SH fitted to the true shading with the true normals (how much an order-2 SH light can
 explain), normals estimated from the shading (angular error against the true ones, beside the
@@ -33,6 +36,14 @@ def garment_masks(r: ReferenceRenders) -> tuple[np.ndarray, np.ndarray]:
     return g, ndi.binary_erosion(g)
 
 
+def masked_blur(x: np.ndarray, mask: np.ndarray, sigma: float = 2.0) -> np.ndarray:
+    """Gaussian blur of an RGB image using only the pixels inside the mask (normalised convolution)."""
+    m = np.asarray(mask, np.float64)
+    w = ndi.gaussian_filter(m, sigma)
+    out = np.stack([ndi.gaussian_filter(np.asarray(x, np.float64)[..., c] * m, sigma) for c in range(3)], -1)
+    return out / np.maximum(w, 1e-9)[..., None]
+
+
 def recolour_results(r: ReferenceRenders, methods: dict | None = None) -> tuple[dict, dict]:
     """(numbers, images) of recolouring the photo to TARGET; `methods`: name -> Decomposition-like (R, S)."""
     g, inner = garment_masks(r)
@@ -46,8 +57,14 @@ def recolour_results(r: ReferenceRenders, methods: dict | None = None) -> tuple[
         images[name] = rc.recolour(photo, R, np.asarray(S) * k, g, TARGET)
     numbers = {name: {"psnr_garment_db": round(ms.psnr_srgb(im, truth, g), 2),
                       "psnr_inner_db": round(ms.psnr_srgb(im, truth, inner), 2)} for name, im in images.items()}
-    numbers["interreflection_change"] = round(
-        ms.relative_error(r.photo[Pass.SHADING], r.recoloured[Pass.SHADING], g), 4)
+    # How much the true shading changes when the garment's colour does (interreflection, plus
+    # noise), beside the change between two renders of the same scene with different seeds.
+    for name, other in (("recoloured", r.recoloured), ("reseeded", r.reseeded)):
+        a, b = r.photo[Pass.SHADING], other[Pass.SHADING]
+        numbers[f"shading_change_{name}"] = round(ms.relative_error(b, a, g), 4)
+        numbers[f"shading_change_{name}_blurred"] = round(
+            ms.relative_error(masked_blur(b, g), masked_blur(a, g), inner), 4)
+    numbers["psnr_reseeded_photo_db"] = round(ms.psnr_srgb(r.reseeded[Pass.IMAGE], photo, g), 2)
     return numbers, images
 
 

@@ -28,7 +28,7 @@ PHOTOS = ("0047:dress", "0061:shorts", "0033:t-shirt", "0012:blouse")
 COLOUR = "#c03040"
 TEXTURE = "gingham-000"
 RENDER_RESOLUTION = 128
-RENDER_SAMPLES = 64
+RENDER_SAMPLES = 48
 
 
 def crop(subject: inputs.Subject, margin: int = 12) -> inputs.Subject:
@@ -80,7 +80,10 @@ def ccp(method: Method, root: Path, photos: list[str]) -> tuple[dict, np.ndarray
         pid, _, label = item.partition(":")
         if not label:
             raise inputs.EditError(f"--photos {item!r}: expected PHOTO_ID:LABEL, e.g. 0047:dress")
-        subject = crop(inputs.load_subject(root / "photos" / f"{pid}.jpg", parsing=f"ccp:{root}"))
+        found = sorted((root / "photos").glob(f"{pid}.*"))
+        if not found:
+            raise inputs.EditError(f"--photos {item!r}: no photo {pid}.* in {root / 'photos'}")
+        subject = crop(inputs.load_subject(found[0], parsing=f"ccp:{root}"))
         garment = inputs.select_mask(subject, label=label)
         person = inputs.select_mask(subject, label=inputs.PERSON)
         d = edits.decompose(subject, method, person)
@@ -102,11 +105,11 @@ def ccp(method: Method, root: Path, photos: list[str]) -> tuple[dict, np.ndarray
 
 
 def make_all(method: Method, ccp_root: Path, photos: list[str], out: Path,
-             resolution: int = RENDER_RESOLUTION) -> dict:
+             resolution: int = RENDER_RESOLUTION, samples: int = RENDER_SAMPLES) -> dict:
     """Write reference.png, ccp_recolour.png, ccp_relight.png and results.json into `out`."""
     if not (Path(ccp_root) / "photos").is_dir():
         raise inputs.EditError(f"--ccp {ccp_root}: not a CCP folder (no photos/)")
-    ref_numbers, ref_png = reference(method, resolution)
+    ref_numbers, ref_png = reference(method, resolution, samples)
     ccp_numbers, rec_png, rel_png = ccp(method, Path(ccp_root), photos)
     written = [fig.save_png(out / "reference.png", ref_png), fig.save_png(out / "ccp_recolour.png", rec_png),
                fig.save_png(out / "ccp_relight.png", rel_png)]

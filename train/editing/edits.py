@@ -66,7 +66,7 @@ def recolour_subject(subject: Subject, d: Decomposition, mask: np.ndarray, *, co
     else:
         new_r = rc.palette_reflectance(d.R, mask, palette)
         result = rc.recolour_with(subject.image, new_r, d.S, mask, brightness)
-    out = Outputs(info={"method": d.method, "decompose_s": round(d.seconds, 3),
+    out = Outputs(info={"method": d.method, "brightness": brightness, "decompose_s": round(d.seconds, 3),
                         "recolour_s": round(time.perf_counter() - t0, 3)})
     out.linear["recolour"] = result
     tiles = _tiles(subject, d) + [(f"recoloured {label}".strip(), fig.display(result))]

@@ -43,6 +43,7 @@ class ReferenceRenders:
     photo: dict          # Pass -> array: the check garment under light A
     recoloured: dict     # the same scene, garment albedo = TARGET
     relit: dict          # the check garment under light B
+    reseeded: dict       # the photo again with another seed: the Monte Carlo noise floor
     rotation: np.ndarray  # camera-to-world (3, 3)
     seconds: float
 
@@ -102,10 +103,11 @@ def _variant(texture_png: Path, lighting: str, flat_colour, seed: int):
 
 
 def render_all(work_dir: Path, resolution: int = 64, samples: int = 16, seed: int = 0) -> ReferenceRenders:
-    """The three renders, from one Blender scene; the check texture is written into work_dir.
+    """The four renders, from one Blender scene; the check texture is written into work_dir.
 
-    All three use the same seed: the same light paths, so the re-render differs from the photo
-    by what changed (the albedo and the light it bounces), not by fresh Monte Carlo noise.
+    The first three use the same seed: the same light paths, so the re-render differs from the
+    photo by what changed (the albedo and the light it bounces) more than by fresh Monte Carlo
+    noise; the fourth, reseeded, measures that noise.
     """
     from cloth_render.blender.scene import BlenderScene
     from cloth_render.config import RenderSection
@@ -118,8 +120,8 @@ def render_all(work_dir: Path, resolution: int = 64, samples: int = 16, seed: in
     scene = BlenderScene(SceneDesc(_meshes()), cfg, DEFAULT_PASSES)
     out = []
     try:
-        for lighting, flat in (("A", None), ("A", TARGET), ("B", None)):
-            scene.apply(_variant(png, lighting, flat, seed))
+        for lighting, flat, s in (("A", None, seed), ("A", TARGET, seed), ("B", None, seed), ("A", None, seed + 1)):
+            scene.apply(_variant(png, lighting, flat, s))
             out.append(scene.render().passes)
     finally:
         scene.close()
