@@ -13,7 +13,12 @@ import numpy as np
 from PIL import Image
 
 from cloth_render.dataset.passes import Pass
-from cloth_render.dataset.shards import SHARD_PATTERN, Sample, encode_sample, write_shard
+from cloth_render.dataset.shards import (
+    SHARD_PATTERN,
+    Sample,
+    encode_sample,
+    write_shard,
+)
 from cloth_render.textures.colour import linear_to_srgb
 from train.editing import sh
 from train.editing.reference_scene import CAMERA_ROTATION

@@ -14,10 +14,30 @@ The CLI is train/apply.py. Nothing here imports torch.
 """
 
 from train.editing.inputs import EditError
-from train.editing.recolouring import hue_shift, palette_reflectance, recolour, recolour_with, texture_palette
+from train.editing.recolouring import (
+           hue_shift,
+           palette_reflectance,
+           recolour,
+           recolour_with,
+           texture_palette,
+)
 from train.editing.relighting import Estimate, Relit, estimate, relight
 from train.editing.sh import PRESETS, fit_sh, load_json, save_json, shade
 
-__all__ = ["EditError", "Estimate", "PRESETS", "Relit", "estimate", "fit_sh", "hue_shift", "load_json",
-           "palette_reflectance", "recolour", "recolour_with", "relight", "save_json", "shade",
-           "texture_palette"]
+__all__ = [
+           "PRESETS",
+           "EditError",
+           "Estimate",
+           "Relit",
+           "estimate",
+           "fit_sh",
+           "hue_shift",
+           "load_json",
+           "palette_reflectance",
+           "recolour",
+           "recolour_with",
+           "relight",
+           "save_json",
+           "shade",
+           "texture_palette",
+]

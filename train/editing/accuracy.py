@@ -68,7 +68,7 @@ def recolour_results(r: ReferenceRenders, methods: dict | None = None) -> tuple[
     return numbers, images
 
 
-def relight_results(r: ReferenceRenders, params: nm.RefineParams = nm.RefineParams()) -> tuple[dict, dict]:
+def relight_results(r: ReferenceRenders, params: nm.RefineParams = nm.DEFAULT) -> tuple[dict, dict]:
     """(numbers, images) of the SH fits, the normals from shading and the re-shading under B."""
     g, _ = garment_masks(r)
     s_a, s_b = r.photo[Pass.SHADING], r.relit[Pass.SHADING]

@@ -33,7 +33,6 @@ import scipy.sparse.linalg as spla
 
 from train.editing import sh
 
-
 PIN = 1e-6   # weight on |h − h⁰|²: fixes the height's free constant, nothing else
 
 
@@ -47,6 +46,9 @@ class RefineParams:
     prior: float = 0.03          # λ_prior on the slopes' distance to the silhouette prior's
     rounds: int = 2              # light / normals alternations
     gauss_newton_steps: int = 6  # linearised height updates per round
+
+
+DEFAULT = RefineParams()
 
 
 def camera_normals(world: np.ndarray, camera_rotation) -> np.ndarray:
@@ -148,7 +150,7 @@ def _gauss_newton_step(h: np.ndarray, target: np.ndarray, light: np.ndarray, h0:
 
 
 def refine(shading: np.ndarray, mask: np.ndarray, prior: np.ndarray | None = None,
-           params: RefineParams = RefineParams()) -> tuple[np.ndarray, np.ndarray]:
+           params: RefineParams = DEFAULT) -> tuple[np.ndarray, np.ndarray]:
     """(normals (H, W, 3), grey SH light (9,) of the normalised shading) from a shading (H, W[, 3]).
 
     `prior` is a height map (H, W) in pixels, default silhouette_height(mask). Pixels outside the

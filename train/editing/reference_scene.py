@@ -32,9 +32,9 @@ TARGET = (0.6, 0.1, 0.12)   # linear albedo of the re-rendered garment (sRGB #cb
 CAMERA_ROTATION = ((1.0, 0.0, 0.0), (0.0, 0.0, -1.0), (0.0, 1.0, 0.0))
 LIGHTINGS = {
     # A: soft sky, a key light upper left and a fill on the right (the "photo").
-    "A": dict(sky=0.35, ground=0.3, points=(((-0.9, -1.2, 0.9), 60.0), ((1.2, -1.0, 0.3), 25.0))),
+    "A": {"sky": 0.35, "ground": 0.3, "points": (((-0.9, -1.2, 0.9), 60.0), ((1.2, -1.0, 0.3), 25.0))},
     # B: the new light: a dim sky and one light from the camera's right.
-    "B": dict(sky=0.15, ground=0.3, points=(((1.6, -0.4, 0.6), 90.0),)),
+    "B": {"sky": 0.15, "ground": 0.3, "points": (((1.6, -0.4, 0.6), 90.0),)},
 }
 
 
@@ -89,7 +89,13 @@ def _meshes():
 
 
 def _variant(texture_png: Path, lighting: str, flat_colour, seed: int):
-    from cloth_render.scene.desc import CameraDesc, LightingSpec, Material, PointLight, Variant
+    from cloth_render.scene.desc import (
+        CameraDesc,
+        LightingSpec,
+        Material,
+        PointLight,
+        Variant,
+    )
 
     tex = ((1 / 0.4, 0, 0), (0, 1 / 0.4, 0), (0, 0, 1))     # one tile (8 x 8 checks) per 40 cm
     garment = (Material("flat", tuple(flat_colour), roughness=0.8) if flat_colour is not None else

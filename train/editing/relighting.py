@@ -48,7 +48,7 @@ def _crop_box(mask: np.ndarray, margin: int = 2) -> tuple[slice, slice]:
 
 
 def estimate_normals(S: np.ndarray, mask: np.ndarray, shape_mask: np.ndarray | None = None,
-                     params: nm.RefineParams = nm.RefineParams(), work_size: int = WORK_SIZE) -> np.ndarray:
+                     params: nm.RefineParams = nm.DEFAULT, work_size: int = WORK_SIZE) -> np.ndarray:
     """Camera-frame normals (H, W, 3) of the masked region from its shading.
 
     `shape_mask` (default: the mask) is the region inflated for the silhouette prior: pass the
@@ -60,7 +60,7 @@ def estimate_normals(S: np.ndarray, mask: np.ndarray, shape_mask: np.ndarray | N
     crop_mask, crop_shape = mask[box], shape[box]
     s = np.asarray(S, np.float32)[box]
     k = min(1.0, work_size / max(crop_mask.shape))
-    size = (max(int(round(crop_mask.shape[1] * k)), 1), max(int(round(crop_mask.shape[0] * k)), 1))
+    size = (max(round(crop_mask.shape[1] * k), 1), max(round(crop_mask.shape[0] * k), 1))
     if k < 1.0:
         s = cv2.resize(s, size, interpolation=cv2.INTER_AREA)
         small_mask = cv2.resize(crop_mask.astype(np.float32), size, interpolation=cv2.INTER_AREA) > 0.5
@@ -80,7 +80,7 @@ def estimate_normals(S: np.ndarray, mask: np.ndarray, shape_mask: np.ndarray | N
 
 
 def estimate(S: np.ndarray, mask: np.ndarray, normals: np.ndarray | None = None,
-             shape_mask: np.ndarray | None = None, params: nm.RefineParams = nm.RefineParams()) -> Estimate:
+             shape_mask: np.ndarray | None = None, params: nm.RefineParams = nm.DEFAULT) -> Estimate:
     """Normals (estimated unless given, e.g. a render's ground truth) and the SH light of Ŝ."""
     m = np.asarray(mask) > 0.5
     if not m.any():

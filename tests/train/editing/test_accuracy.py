@@ -14,10 +14,10 @@ import pytest
 
 pytest.importorskip("bpy")
 
-from cloth_render.dataset.passes import Pass  # noqa: E402
-from tests.helpers import realdata_fixture as rf  # noqa: E402
-from train import apply  # noqa: E402
-from train.editing import accuracy, reference_scene  # noqa: E402
+from cloth_render.dataset.passes import Pass
+from tests.helpers import realdata_fixture as rf
+from train import apply
+from train.editing import accuracy, reference_scene
 
 pytestmark = pytest.mark.blender
 

@@ -22,7 +22,7 @@ def test_silhouette_prior_of_a_disc_is_close_to_a_sphere_and_leans_out_at_the_ri
     inner = ndi.binary_erosion(ball, iterations=4)
     assert ms.angular_error_deg(prior, n, inner).mean() < 4.0
     rim = ball & ~ndi.binary_erosion(ball)
-    assert prior[rim][:, 2].mean() < 0.65 < 0.99 < prior[32, 32, 2]      # steep at the silhouette, flat inside
+    assert prior[rim][:, 2].mean() < 0.65 and prior[32, 32, 2] > 0.99     # steep at the silhouette, flat inside
     assert (prior[~ball] == (0, 0, 1)).all()
 
 

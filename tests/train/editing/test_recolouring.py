@@ -8,7 +8,7 @@ TARGET = np.array([0.5, 0.05, 0.08])
 
 
 def test_flat_recolour_is_target_times_shading_inside_and_the_photo_outside():
-    image, albedo, shading, alpha = scene(48, 48)
+    image, albedo, shading, _ = scene(48, 48)
     mask = np.zeros((48, 48), np.float32)
     mask[10:30, 8:40] = 1.0
     out = rc.recolour(image, albedo, shading, mask, TARGET)
