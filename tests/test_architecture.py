@@ -24,7 +24,7 @@ def lint(cwd: Path) -> subprocess.CompletedProcess:
 def test_contracts_hold():
     r = lint(ROOT)
     assert r.returncode == 0, r.stdout + r.stderr
-    assert "5 kept, 0 broken" in r.stdout
+    assert "6 kept, 0 broken" in r.stdout
 
 
 @pytest.mark.parametrize("target, line, contract", [
