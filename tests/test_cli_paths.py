@@ -48,6 +48,7 @@ CASES = [
     ("realdata", ["measure", "--source", "ccp:{dir}", "--labels", "{dir}"], "--labels {dir}: is a directory, expected a file"),
     ("predict", ["{dir}", "{file}", "--out", "{dir}/p"], "CHECKPOINT {dir}: is a directory, expected a file"),
     ("predict", ["{file}", "{file}", "--out", "{file}"], "--out {file}: is a file, expected a directory"),
+    ("predict", ["{file}", "--model", "{dir}", "--out", "{dir}/p"], "--model {dir}: is a directory, expected a file"),
 ]
 
 

@@ -16,6 +16,7 @@ Public API, stable for other readers (train.predict, train.evaluate, weight expo
     read(path, map_location="cpu") -> dict   keys: version, config, step, epoch,
         step_in_epoch, g, d (state dicts), opt_g, opt_d, rng_cpu, rng_cuda
     config_of(state) -> TrainConfig          save(...), restore(state, nets)
+    load_plain(path, map_location="cpu")     the weights-only load itself (any .pt of this project)
 """
 
 from __future__ import annotations
@@ -78,15 +79,16 @@ def check_plain(obj, where: str = "state") -> None:
                         f"store it as str/int/float/bool/list/dict or a tensor")
 
 
-def read(path: str | Path, map_location="cpu") -> dict:
-    """Open a checkpoint without running any code it may carry (module docstring)."""
+def load_plain(path: str | Path, map_location="cpu"):
+    """torch.load(weights_only=True) with one clear error: what every reader of .pt files here uses
+    (checkpoints, release files in train/model/release.py)."""
     path = Path(path)
     if not path.exists():
         raise CheckpointError(f"{path}: checkpoint not found")
     try:
         with warnings.catch_warnings():   # torch warns about a crafted file's pickle protocol: one line is enough
             warnings.simplefilter("ignore")
-            state = torch.load(path, map_location=map_location, weights_only=True)
+            return torch.load(path, map_location=map_location, weights_only=True)
     except pickle.UnpicklingError as exc:   # the weights-only unpickler refused what it was asked to build
         what = re.search(r"GLOBAL (\S+)", str(exc))
         why = f"its pickle would call {what.group(1)} on loading" if what else \
@@ -95,6 +97,11 @@ def read(path: str | Path, map_location="cpu") -> dict:
                               f"(train.fit writes only tensors and plain data; docs/training.md, Trust model)") from None
     except Exception as exc:  # torch raises a zoo of zip/format errors
         raise CheckpointError(f"{path}: not a readable checkpoint ({str(exc).splitlines()[0]})") from None
+
+
+def read(path: str | Path, map_location="cpu") -> dict:
+    """Open a checkpoint without running any code it may carry (module docstring)."""
+    state = load_plain(path, map_location)
     if not isinstance(state, dict) or state.get("version") != VERSION:
         raise CheckpointError(f"{path}: field 'version' is {state.get('version') if isinstance(state, dict) else None!r}, "
                               f"expected {VERSION}")

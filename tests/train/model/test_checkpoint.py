@@ -12,7 +12,7 @@ import torch
 from PIL import Image
 
 from tests.helpers.dataset_fixture import make_dataset
-from train import config, evaluate, fit
+from train import config, evaluate, fit, predict
 from train.model import checkpoint, runtime
 
 ROOT = Path(__file__).resolve().parents[3]
@@ -81,7 +81,7 @@ def test_crafted_pickle_is_refused_and_its_payload_never_runs(evil):
     assert "\n" not in msg and not marker.exists()
 
 
-def test_predict_cli_refuses_it_in_one_line(evil, tmp_path):
+def test_predict_cli_refuses_it_in_one_line(evil, tmp_path, capsys):
     path, marker = evil
     photo = tmp_path / "photo.png"
     Image.fromarray(np.full((8, 8, 3), 128, np.uint8)).save(photo)
@@ -90,6 +90,9 @@ def test_predict_cli_refuses_it_in_one_line(evil, tmp_path):
                        env=dict(os.environ, PYTHONPATH=str(ROOT)))
     assert r.returncode == 2 and len(r.stderr.strip().splitlines()) == 1, r.stderr
     assert "refused" in r.stderr and not marker.exists() and not (tmp_path / "pred").exists()
+    assert predict.main([str(photo), "--model", str(path), "--out", str(tmp_path / "pred")]) == 2   # a "release"
+    err = capsys.readouterr().err.strip().splitlines()
+    assert len(err) == 1 and "refused" in err[0] and not marker.exists(), err
 
 
 def test_evaluate_and_fit_refuse_it_in_one_line(evil, tmp_path, capsys):
