@@ -122,10 +122,11 @@ def soak(args, base: Path) -> list[dict]:
                 rows.append(sample_row(done, p.pid, tmpdir, out / "staging", t0))
                 last = done
                 r = rows[-1]
-                print(f"{r['samples']:6d} {r['t_s']:8.0f} s  worker {r['worker_rss_mb']:7.1f} MiB {r['worker_fds']:4d} fds"
-                      f"  side {r['side_rss_mb']:7.1f} MiB {r['side_fds']:4d} fds  coordinator {r['coordinator_rss_mb']:6.1f}"
-                      f" MiB {r['coordinator_fds']:4d} fds  temp {r['temp_bytes'] / 2 ** 20:6.2f} MiB"
-                      f"  staging {r['staging_bytes'] / 2 ** 20:6.2f} MiB", flush=True)
+                print(f"{r['samples']:6d} {r['t_s']:8.0f} s  worker {r['worker_rss_mb']:7.1f} MiB "
+                      f"{r['worker_fds']:4d} fds  side {r['side_rss_mb']:7.1f} MiB {r['side_fds']:4d} fds  "
+                      f"coordinator {r['coordinator_rss_mb']:6.1f} MiB {r['coordinator_fds']:4d} fds  "
+                      f"temp {r['temp_bytes'] / 2 ** 20:6.2f} MiB  staging {r['staging_bytes'] / 2 ** 20:6.2f} MiB",
+                      flush=True)
             time.sleep(args.poll_s)
     if p.returncode != 0:
         sys.exit(f"generate failed (exit {p.returncode}); see {base / 'generate.log'}")

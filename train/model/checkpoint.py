@@ -93,8 +93,9 @@ def load_plain(path: str | Path, map_location="cpu"):
         what = re.search(r"GLOBAL (\S+)", str(exc))
         why = f"its pickle would call {what.group(1)} on loading" if what else \
             "its pickle holds more than tensors and plain data"
-        raise CheckpointError(f"{path}: refused: not a plain-data checkpoint: {why}, and nothing of it was run "
-                              f"(train.fit writes only tensors and plain data; docs/training.md, Trust model)") from None
+        raise CheckpointError(f"{path}: refused: not a plain-data checkpoint: {why}, and nothing of it was "
+                              f"run (train.fit writes only tensors and plain data; docs/training.md, Trust model)"
+                              ) from None
     except Exception as exc:  # torch raises a zoo of zip/format errors
         raise CheckpointError(f"{path}: not a readable checkpoint ({str(exc).splitlines()[0]})") from None
 
@@ -103,8 +104,8 @@ def read(path: str | Path, map_location="cpu") -> dict:
     """Open a checkpoint without running any code it may carry (module docstring)."""
     state = load_plain(path, map_location)
     if not isinstance(state, dict) or state.get("version") != VERSION:
-        raise CheckpointError(f"{path}: field 'version' is {state.get('version') if isinstance(state, dict) else None!r}, "
-                              f"expected {VERSION}")
+        got = state.get("version") if isinstance(state, dict) else None
+        raise CheckpointError(f"{path}: field 'version' is {got!r}, expected {VERSION}")
     return state
 
 
