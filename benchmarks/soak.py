@@ -6,9 +6,10 @@
 Runs the real generator (`python -m cloth_render.generate`, smoke config, one worker, drape
 prefetch on, no worker recycling) with its own TMPDIR, and after every published shard reads
 from /proc: RSS and open file descriptors of the worker, of its drape side process and of
-the coordinator; the size of the temporary files (the run's TMPDIR plus Blender's per-frame
-/dev/shm/cloth_render_* folders). Staging (finished samples of the shard in flight, at most
-one shard) is reported beside them. Then `validate` checks the whole output.
+the coordinator; the size of the temporary files that stay (the run's own TMPDIR, which here
+also holds Blender's per-frame EXR folders via $CLOTH_RENDER_FRAME_DIR; least of five looks: the
+frame in flight is not a leak). Staging (finished samples of the shard in flight, at most one shard) is reported beside
+them. Then `validate` checks the whole output.
 
 Verdict: every quantity at sample 100 against its highest value after it, flat when that is
 within 10 % (temporary files: within 10 % or 1 MiB, since 10 % of nothing is nothing), the
@@ -87,11 +88,21 @@ def sample_row(done: int, coord: int, tmpdir: Path, staging: Path, t0: float) ->
     w_rss, w_fds = probe(worker)
     s_rss, s_fds = probe(side)
     c_rss, c_fds = probe(coord)
-    shm = [p for p in Path("/dev/shm").glob("cloth_render_*")] if Path("/dev/shm").is_dir() else []
     return {"samples": done, "t_s": round(time.monotonic() - t0, 1), "worker_pid": worker,
             "worker_rss_mb": w_rss, "worker_fds": w_fds, "side_rss_mb": s_rss, "side_fds": s_fds,
             "coordinator_rss_mb": c_rss, "coordinator_fds": c_fds,
-            "temp_bytes": tree_size(tmpdir, *shm), "staging_bytes": tree_size(staging)}
+            "temp_bytes": temp_size(tmpdir), "staging_bytes": tree_size(staging)}
+
+
+def temp_size(tmpdir: Path, probes: int = 5) -> int:
+    """Bytes of temporary files that stay: the least of a few looks 0.1 s apart, because the frame
+    being rendered has its EXR there for a moment (3.8 MiB at 96²) and is gone the next; a leak
+    stays in every look."""
+    sizes = []
+    for _ in range(probes):
+        sizes.append(tree_size(tmpdir))
+        time.sleep(0.1)
+    return min(sizes)
 
 
 def published(out: Path) -> int:
@@ -111,7 +122,9 @@ def soak(args, base: Path) -> list[dict]:
            "--set", f"drape.cache_dir={base / 'cache'}", "--set", "run.recycle_after=0"]
     if args.renders_per_drape:
         cmd += ["--set", f"run.renders_per_drape={args.renders_per_drape}"]
-    env = dict(os.environ, TMPDIR=str(tmpdir), PYTHONPATH=str(ROOT))
+    # Every temporary file of the run in one place: Python's and Blender's (TMPDIR) and the frames'
+    # EXR round trip (normally /dev/shm, shared with every other run on the machine).
+    env = dict(os.environ, TMPDIR=str(tmpdir), CLOTH_RENDER_FRAME_DIR=str(tmpdir), PYTHONPATH=str(ROOT))
     env.setdefault("ANNY_CACHE_DIR", str(ROOT / ".cache/anny"))
     rows, last, t0 = [], -1, time.monotonic()
     with open(base / "generate.log", "w") as log:

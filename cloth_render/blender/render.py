@@ -42,10 +42,16 @@ class RenderResult:
     seconds_readback: float
 
 
+FRAME_DIR_ENV = "CLOTH_RENDER_FRAME_DIR"
+
+
 def _tmp_dir() -> Path:
-    # /dev/shm keeps the per-frame EXR round trip off the disk where it exists.
-    base = "/dev/shm" if os.path.isdir("/dev/shm") and os.access("/dev/shm", os.W_OK) else None
-    return Path(tempfile.mkdtemp(prefix="cloth_render_", dir=base))
+    # /dev/shm keeps the per-frame EXR round trip off the disk where it exists. $CLOTH_RENDER_FRAME_DIR
+    # moves it: a container's small /dev/shm (64 MB in Docker), or a soak that measures its own.
+    base = os.environ.get(FRAME_DIR_ENV)
+    if not base and os.path.isdir("/dev/shm") and os.access("/dev/shm", os.W_OK):
+        base = "/dev/shm"
+    return Path(tempfile.mkdtemp(prefix="cloth_render_", dir=base or None))
 
 
 def enable_gpu(device: str) -> None:
