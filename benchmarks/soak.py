@@ -12,8 +12,9 @@ frame in flight is not a leak). Staging (finished samples of the shard in flight
 them. Then `validate` checks the whole output.
 
 Verdict: every quantity at sample 100 against its highest value after it, flat when that is
-within 10 % (temporary files: within 10 % or 1 MiB, since 10 % of nothing is nothing), the
-worker was never replaced, and validate finds 0 problems. Exit code 0 when all hold.
+within 10 % (temporary files: within 10 % or 16 MiB, the work in flight's own files), the worker
+was never replaced, the run leaves no temporary files behind (at most 1 MiB), and validate finds
+0 problems. Exit code 0 when all hold.
 """
 
 from __future__ import annotations
@@ -31,7 +32,10 @@ ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))
 
 FLAT = 0.10
-TEMP_SLACK = 2 ** 20
+# Temporary files come and go with the work in flight: the body's point cache of the drape being
+# simulated (~4 MiB at smoke settings) and a frame's EXR. A leak of either grows past this in a
+# few drapes (a point cache per drape), so "flat" for them is within 10 % or TEMP_SLACK.
+TEMP_SLACK = 16 * 2 ** 20
 BASE_AT = 100
 
 
@@ -143,6 +147,8 @@ def soak(args, base: Path) -> list[dict]:
             time.sleep(args.poll_s)
     if p.returncode != 0:
         sys.exit(f"generate failed (exit {p.returncode}); see {base / 'generate.log'}")
+    rows.append({"samples": published(out), "after_exit": True, "worker_pid": None,
+                 "temp_bytes": tree_size(tmpdir), "temp_entries": sorted(x.name for x in tmpdir.iterdir())})
     return rows
 
 
@@ -167,7 +173,11 @@ def verdict(rows: list[dict]) -> tuple[list[str], bool]:
                      f"({rel})  {'flat' if flat else 'GROWS'}")
     pids = {r["worker_pid"] for r in rows if r["worker_pid"]}
     lines.append(f"worker processes seen: {len(pids)} (1 = never replaced)")
-    return lines, ok and len(pids) == 1
+    left = rows[-1] if rows[-1].get("after_exit") else None
+    clean = left is not None and left["temp_bytes"] <= 2 ** 20
+    if left is not None:
+        lines.append(f"left in TMPDIR after the run: {left['temp_bytes']} bytes in {left['temp_entries']}")
+    return lines, ok and len(pids) == 1 and clean
 
 
 def main() -> int:
