@@ -1,20 +1,23 @@
 """Soak: one worker over thousands of smoke samples; nothing may grow.
 
-    python benchmarks/soak.py --n 2000                       # the full soak (issue 17)
-    python benchmarks/soak.py --n 200 --renders-per-drape 10 # a shorter check
+    python benchmarks/soak.py --n 2000 --renders-per-drape 10   # the full soak (issue 17)
+    python benchmarks/soak.py --n 200 --renders-per-drape 10    # a shorter check
 
 Runs the real generator (`python -m cloth_render.generate`, smoke config, one worker, drape
 prefetch on, no worker recycling) with its own TMPDIR, and after every published shard reads
-from /proc: RSS and open file descriptors of the worker, of its drape side process and of
-the coordinator; the size of the temporary files that stay (the run's own TMPDIR, which here
-also holds Blender's per-frame EXR folders via $CLOTH_RENDER_FRAME_DIR; least of five looks: the
-frame in flight is not a leak). Staging (finished samples of the shard in flight, at most one shard) is reported beside
-them. Then `validate` checks the whole output.
+from /proc: RSS and open file descriptors of the worker, of its drape side process and of the
+coordinator, and the temporary files that stay (the run's own TMPDIR, which here also holds
+Blender's per-frame EXR folders via $CLOTH_RENDER_FRAME_DIR; the least of five looks 0.1 s
+apart, so the frame in flight does not count). Staging (finished samples of the shard in
+flight) is reported beside them. At the end `validate` checks the whole output.
 
-Verdict: every quantity at sample 100 against its highest value after it, flat when that is
-within 10 % (temporary files: within 10 % or 16 MiB, the work in flight's own files), the worker
-was never replaced, the run leaves no temporary files behind (at most 1 MiB), and validate finds
-0 problems. Exit code 0 when all hold.
+Verdict, each quantity at sample 100 against the highest after it:
+- process RSS and fds as levels, the median of 5 consecutive shards (one drape's scene is bigger
+  than another's, so single readings swing; a leak lifts every level): flat within 10 %;
+- temporary files: flat within 10 % or 16 MiB (the drape being simulated keeps its body point
+  cache there, ~4 MiB at smoke settings), and at most 1 MiB left behind once the run ends;
+- one worker process throughout (never replaced), and validate: 0 problems.
+Exit code 0 when all hold.
 """
 
 from __future__ import annotations
@@ -22,6 +25,7 @@ from __future__ import annotations
 import argparse
 import json
 import os
+import statistics
 import subprocess
 import sys
 import tempfile
@@ -37,6 +41,7 @@ FLAT = 0.10
 # few drapes (a point cache per drape), so "flat" for them is within 10 % or TEMP_SLACK.
 TEMP_SLACK = 16 * 2 ** 20
 BASE_AT = 100
+WINDOW = 5          # rows (shards) per level: 20 samples at the smoke shard size
 
 
 def children(pid: int) -> list[int]:
@@ -152,25 +157,34 @@ def soak(args, base: Path) -> list[dict]:
     return rows
 
 
+def levels(vals: list[float]) -> list[float]:
+    """Median of each run of WINDOW consecutive rows: one drape's scene is larger than another's and a
+    shard may end mid scene-build, so single readings swing (800-1160 MiB at smoke); a leak lifts them all."""
+    return [statistics.median(vals[max(0, i - WINDOW + 1):i + 1]) for i in range(len(vals))]
+
+
 def verdict(rows: list[dict]) -> tuple[list[str], bool]:
-    """Lines comparing sample BASE_AT with the highest value after it, and whether all are flat."""
-    at = next((r for r in rows if r["samples"] >= BASE_AT and r["worker_pid"]), None)
-    if at is None:
-        return [f"no row at or after sample {BASE_AT}: run with a larger --n"], False
-    after = [r for r in rows if r["samples"] > at["samples"] and r["worker_pid"]]
+    """Lines comparing sample BASE_AT with what comes after it, and whether all are flat."""
+    live = [r for r in rows if r["worker_pid"]]
     lines, ok = [], True
     for key, unit in (("worker_rss_mb", "MiB"), ("worker_fds", "fds"), ("side_rss_mb", "MiB"), ("side_fds", "fds"),
                       ("coordinator_rss_mb", "MiB"), ("coordinator_fds", "fds"), ("temp_bytes", "bytes")):
-        vals = [r[key] for r in after if r[key] == r[key] and r[key] >= 0]
-        if not vals:
+        seen = [(r["samples"], r[key]) for r in live if r[key] == r[key] and r[key] >= 0]   # process alive
+        i0 = next((i for i, (n, _) in enumerate(seen) if n >= BASE_AT), None)
+        if i0 is None or i0 + 1 >= len(seen):
+            lines.append(f"{key}: no readings after sample {BASE_AT}: run with a larger --n")
+            ok = False
             continue
-        hi, base = max(vals), at[key]
+        vals = [v for _, v in seen]
+        lv = vals if key == "temp_bytes" else levels(vals)   # temp: what stays is measured already
+        base, hi = lv[i0], max(lv[i0 + 1:])
         slack = max(FLAT * base, TEMP_SLACK if key == "temp_bytes" else 0)
         flat = hi <= base + slack
         ok &= flat
         rel = f"{100 * (hi - base) / base:+.1f} %" if base else "n/a"
-        lines.append(f"{key:19s} at sample {at['samples']}: {base:10.1f} {unit}; highest after: {hi:10.1f} "
-                     f"({rel})  {'flat' if flat else 'GROWS'}")
+        raw = f"; single readings after: {min(vals[i0 + 1:]):.0f}-{max(vals[i0 + 1:]):.0f}" if lv is not vals else ""
+        lines.append(f"{key:19s} at sample {seen[i0][0]}: {base:10.1f} {unit}; highest after: {hi:10.1f} "
+                     f"({rel}){raw}  {'flat' if flat else 'GROWS'}")
     pids = {r["worker_pid"] for r in rows if r["worker_pid"]}
     lines.append(f"worker processes seen: {len(pids)} (1 = never replaced)")
     left = rows[-1] if rows[-1].get("after_exit") else None
