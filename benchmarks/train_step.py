@@ -4,7 +4,8 @@ pre-made tensors (no loader), side by side, for several loader/thread settings.
     python benchmarks/train_step.py --data CACHE --real-images R/I_real --real-shading R/S_real
     python benchmarks/train_step.py --set run.precision=fp32          # tensors only (no --data)
 
-Each setting runs in its own process (fresh thread pools, as a train.fit run has), times
+Each setting runs in its own process (fresh thread pools and OpenMP wait policy, as a
+train.fit run has; train.fit itself defaults to OMP_WAIT_POLICY=PASSIVE), times
 `--steps` steps after `--warmup`, and reports wall s/step, the CPU time of the whole process
 tree split into user and system, and ratio = tensors s/step / real s/step: 1.0 means the
 loaders cost nothing; below ~0.85 the run is loader-bound.
@@ -23,12 +24,13 @@ from pathlib import Path
 ROOT = Path(__file__).resolve().parent.parent
 sys.path.insert(0, str(ROOT))
 
-# name -> (torch threads, data.workers, data.real_workers)
+# name -> (torch threads, data.workers, data.real_workers, OMP_WAIT_POLICY)
 SETTINGS = {
-    "old default (2 thr, 2+1 workers)": (2, 2, 1),
-    "2 thr, 1 worker, real in-process": (2, 1, 0),
-    "2 thr, all in-process": (2, 0, 0),
-    "1 thr, all in-process": (1, 0, 0),
+    "old: 2 thr spin, 2+1 workers": (2, 2, 1, "ACTIVE"),
+    "2 thr spin, in-process loaders": (2, 0, 0, "ACTIVE"),
+    "2 thr passive, 2+1 workers": (2, 2, 1, "PASSIVE"),
+    "2 thr passive, in-process (new)": (2, 0, 0, "PASSIVE"),
+    "1 thr, in-process": (1, 0, 0, "PASSIVE"),
 }
 
 
@@ -138,9 +140,9 @@ def main(argv=None) -> int:
     print(f"{a.config} {' '.join(a.set)}: {a.steps} timed steps after {a.warmup} warm-up, per setting")
     print(f"{'setting':<36}{'real s/step':>12}{'user':>7}{'sys':>7}{'tensors s/step':>16}{'user':>7}{'sys':>7}{'ratio':>7}")
     for name in a.settings:
-        threads, workers, real_workers = SETTINGS[name]
+        threads, workers, real_workers, policy = SETTINGS[name]
         cmd = base + ["--_one", "--threads", str(threads), "--workers", str(workers), "--real-workers", str(real_workers)]
-        env = dict(os.environ, OMP_NUM_THREADS=str(threads))
+        env = dict(os.environ, OMP_NUM_THREADS=str(threads), OMP_WAIT_POLICY=policy)
         out = subprocess.run(cmd, capture_output=True, text=True, env=env, cwd=ROOT)
         line = next((ln for ln in out.stdout.splitlines() if ln.startswith("RESULT ")), None)
         if line is None:

@@ -97,7 +97,7 @@ def main(argv=None) -> int:
         return 0
     scale = "paper scale" if args.paper else "default (CPU) scale"
     header = (f"Experiment `{args.experiment}` at the {scale}, code {git_head()}, outputs in `{args.out}`.")
-    qual = qualitative_rows(plan, cfg.report.qualitative, cfg.evaluate.max_side)
+    qual = qualitative_rows(plan, cfg.report.qualitative, stages.chosen_max_side(plan))
     dest = report.write(plan, args.report or args.out / "report", qual, args.notes, header)
     print(f"wrote {dest}")
     if args.release:

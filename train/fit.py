@@ -16,12 +16,20 @@ from __future__ import annotations
 
 import argparse
 import json
+import os
 import sys
 import time
 from pathlib import Path
 
-import numpy as np
-import torch
+# Before torch loads its OpenMP runtime: idle OpenMP threads sleep instead of spinning. With the
+# default (spinning) policy, 2 torch threads on a 2-core machine shared with loader workers, a
+# renderer or anything else burn their waits as CPU: measured here, a 64² unet-clo step cost
+# 4.15 CPU-s spinning vs 0.68 passive (benchmarks/train_step.py, docs/training.md "CPU speed").
+# An OMP_WAIT_POLICY already in the environment wins.
+os.environ.setdefault("OMP_WAIT_POLICY", "PASSIVE")
+
+import numpy as np  # noqa: E402
+import torch  # noqa: E402
 import yaml
 from tqdm import tqdm
 

@@ -2,10 +2,12 @@
 # (docs/results.md). Every stage is resumable and skipped when its outputs exist.
 #
 # Default scale: <= 2.5 h of wall time on a 2-core CPU (measured stage times in docs/results.md).
-#   renders  416 at 256² / 32 spp (train 320, val 32, test 64; 8 renders per drape -> 52 drapes):
-#            ~3 s an image; 256² leaves a 144² cache with 2x supersampling for 128² crops
-#   training 128² crops, batch 8, a 2.6 M-parameter generator (width 16: fp16 weights ~5 MB),
-#            the same step budget and seed for all three models
+#   renders  288 at 256² / 32 spp (train 192, val 32, test 64; 8 renders per drape -> 36 drapes):
+#            the drapes' cloth simulation, not Cycles, sets the pace on 2 cores
+#   training 96² crops of a 112² cache (2.3x supersampled renders), batch 8, a 2.6 M-parameter
+#            generator (width 16: fp16 weights ~5 MB), 1000 steps: the same budget and seed for all
+#            three models (a clothinnet step is ~3 unet-clo steps of CPU: it also runs {I_real},
+#            textured crops and the discriminator)
 #   real     CCP photos 0001-0450 give {I_real} / {S_real}, 0451-0500 the validation photos,
 #            0501-0700 the weakly annotated real test set: no photo on two sides
 # `--paper` applies the `paper:` overrides below: the paper's 5000 renders at 1024², 256² training,
@@ -17,10 +19,10 @@ render:
   renders_per_drape: 8
   shard_size: 32
   splits:
-    train: {n: 320, seed: 101}
+    train: {n: 192, seed: 101}
     val: {n: 32, seed: 202}
     test: {n: 64, seed: 303}
-cache_size: 144
+cache_size: 112
 real:
   source: ccp:../shared/data/ccp
   labels: train/realdata/labels/ccp_single_colour.csv
@@ -29,10 +31,10 @@ real:
   test_photos: 0501-0700
 train:
   models: [unet-clo, unet-clo-ad, clothinnet]
-  steps: 1500
+  steps: 1000
   threads: 2
   set:
-    - data.size=128
+    - data.size=96
     - data.batch_size=8
     - data.workers=0
     - data.real_workers=0
@@ -47,7 +49,8 @@ train:
 evaluate:
   baselines: [retinex, retinex-color, image-as-R, grey-as-S]
   mit: ../shared/data/mit_intrinsic
-  max_side: 512          # models run at most at this size on real photos (trained at 128²)
+  max_side: null         # models run at most at this size on photos; null: picked on the real validation photos
+  max_side_candidates: [128, 256, 512]
   limit: null            # score only the first N images of each test set (null: all)
 report:
   qualitative: 6         # real test photos in the qualitative figure
@@ -62,4 +65,4 @@ paper:
   - train.steps=50000
   - train.threads=0
   - train.set=[data.size=256, data.workers=4, data.real_workers=1, data.shuffle_buffer=256, optim.epochs=80, run.log_every=20, run.image_every=500, run.ckpt_every=1000]
-  - evaluate.max_side=1024
+  - evaluate.max_side_candidates=[256, 512, 1024]

@@ -27,7 +27,12 @@ from dataclasses import dataclass
 import numpy as np
 
 from train.evaluation import annotations as ann
-from train.evaluation.annotations import AnnotationError, CannySettings, EvalMasks, Scribble
+from train.evaluation.annotations import (
+    AnnotationError,
+    CannySettings,
+    EvalMasks,
+    Scribble,
+)
 
 NONE = np.iinfo(np.int32).min     # "no region" in a state's label map (any other int32 is a valid id)
 MAX_OPS = 20000

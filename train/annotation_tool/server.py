@@ -22,16 +22,26 @@ from dataclasses import asdict
 from importlib import resources
 
 import uvicorn
-
 from starlette.applications import Starlette
 from starlette.concurrency import run_in_threadpool
 from starlette.requests import Request
 from starlette.responses import JSONResponse, Response
 from starlette.routing import Route
 
-from train.annotation_tool.edits import EditError, Replayer, counts, label_runs, to_annotation
+from train.annotation_tool.edits import (
+    EditError,
+    Replayer,
+    counts,
+    label_runs,
+    to_annotation,
+)
 from train.annotation_tool.security import Guard, allowed_hosts
-from train.annotation_tool.store import ConflictError, PhotoStore, StoreError, UnknownPhoto
+from train.annotation_tool.store import (
+    ConflictError,
+    PhotoStore,
+    StoreError,
+    UnknownPhoto,
+)
 from train.evaluation import annotations as ann
 from train.evaluation.annotation_schema import AnnotationError
 

@@ -33,9 +33,8 @@ from torch.utils.data import DataLoader, IterableDataset, get_worker_info
 
 from cloth_render.dataset import shards
 from cloth_render.dataset.passes import Pass
-
-from train.data import augment
 from train.config import DataConfig
+from train.data import augment
 
 PASSES = (Pass.IMAGE, Pass.ALBEDO, Pass.SHADING, Pass.ALPHA, Pass.SEGMENTATION)
 CACHE_EXT = "npy"     # training-cache members: <key>.<pass>.npy (float16; seg uint8)

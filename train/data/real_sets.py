@@ -15,10 +15,9 @@ from typing import Iterator
 import numpy as np
 from torch.utils.data import DataLoader, Dataset, Sampler
 
-from train.data import augment, imageio
 from train.config import DataConfig
+from train.data import augment, imageio
 from train.data.loader import DataError, collate
-
 
 _SINGLE_COLOUR = {"single_colour", "single-colour", "single_color", "single-color", "single", "plain"}
 

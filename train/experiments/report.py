@@ -18,6 +18,7 @@ from train.experiments import figures
 from train.experiments.stages import (
     Plan,
     checkpoint_of,
+    chosen_max_side,
     eval_sets,
     model_dir,
     stage_times,
@@ -146,6 +147,12 @@ def write(plan: Plan, report_dir: Path, qualitative: list | None, notes: Path | 
             c = coverage(res, sets[name][0])
             lines += [f"Coverage: {c['photos']} photos, E_S in {c['with_E_S']}, E_R in {c['with_E_R']}, "
                       f"{c['regions_per_photo']:.2f} regions per photo.", ""]
+    sel = plan.out / "eval" / "select.json"
+    if sel.exists():
+        s = json.loads(sel.read_text())
+        lines += [f"Model input size on photos, picked on the real validation photos: {s['max_side']} px "
+                  f"(mean (F_R + F_S) / 2 of the three models per candidate: "
+                  + ", ".join(f"{k} px {v:.4f}" for k, v in s["mean_F"].items()) + ").", ""]
     mit_res = load_eval(plan, "mit")
     if mit_res is not None:
         lines += ["## MIT Intrinsic Images (the four shared objects), LMSE", "",
@@ -202,8 +209,8 @@ def model_card(plan: Plan, files: dict[str, Path], results_link: str) -> str:
               "## Limits", "",
               "- Trained for minutes on a 2-core CPU, on a few hundred low-resolution renders: a demonstration of the "
               "pipeline and a baseline, not the paper's model (see the paper-scale switch, `--paper`).",
-              "- Trained on 128² crops; on photos it runs at most at the experiment's `evaluate.max_side` "
-              f"({plan.cfg.evaluate.max_side} px, `--max-side`). Far larger inputs see garments at a scale it never saw.",
+              f"- Trained on small crops; on photos it ran at most at {chosen_max_side(plan)} px (longer side, "
+              "picked on the validation photos; `--max-side`). Far larger inputs show garments at a scale it never saw.",
               "- Diffuse renders only: speculars, sheen and strong cast shadows of real photos are outside its training "
               "distribution; outputs are R and S up to a scale each (S is fitted so that R·S matches the input).",
               "- Trust: the files are plain tensors and config data; load others' `.pt` files only with "

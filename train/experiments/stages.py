@@ -214,19 +214,54 @@ def eval_done(path: Path, specs: list[str]) -> bool:
     return [r["method"] for r in json.loads(path.read_text())["methods"]] == specs
 
 
+def chosen_max_side(plan: Plan) -> int:
+    ev = plan.cfg.evaluate
+    if ev.max_side is not None:
+        return ev.max_side
+    sel = plan.out / "eval" / "select.json"
+    if not sel.exists():
+        raise StageError(f"{sel}: missing; the select:max_side stage picks evaluate.max_side on the validation photos")
+    return int(json.loads(sel.read_text())["max_side"])
+
+
+def select_max_side(plan: Plan, root: Path) -> None:
+    """Score the trained models on the real validation photos at each candidate size; keep the best
+    mean (F_R + F_S) / 2 over the models. Only validation data is looked at."""
+    data, _ = eval_sets(plan)["real-val"]
+    specs = [f"clothinnet:{checkpoint_of(plan.out, m)}" for m in plan.cfg.train.models]
+    scores = {}
+    for px in plan.cfg.evaluate.max_side_candidates:
+        dest = plan.out / "eval" / f"select-{px}.json"
+        if not eval_done(dest, specs):
+            cmd = python("train.evaluate", "--data", str(data), "--kind", "annotated", "--out", str(dest),
+                         "--max-side", str(px))
+            for s in specs:
+                cmd += ["--method", s]
+            run_cmd(f"select:max_side {px}", cmd, root)
+        rows = json.loads(dest.read_text())["methods"]
+        scores[px] = sum((r["summary"]["F_R"] + r["summary"]["F_S"]) / 2 for r in rows) / len(rows)
+    best = max(scores, key=lambda px: scores[px])
+    (plan.out / "eval" / "select.json").write_text(json.dumps({"max_side": best, "mean_F": scores}, indent=1))
+
+
 def add_evaluate(plan: Plan, root: Path) -> None:
     ev = plan.cfg.evaluate
+    if ev.max_side is None:
+        plan.add("select:max_side", lambda: (plan.out / "eval" / "select.json").exists(),
+                 lambda: select_max_side(plan, root))
     for name, (data, kind) in eval_sets(plan).items():
         dest = plan.out / "eval" / f"{name}.json"
         specs = method_specs(plan, kind)
-        cmd = python("train.evaluate", "--data", str(data), "--kind", kind, "--out", str(dest),
-                     "--max-side", str(ev.max_side))
-        for s in specs:
-            cmd += ["--method", s]
-        if ev.limit and kind != "mit":
-            cmd += ["--limit", str(ev.limit)]
-        plan.add(f"evaluate:{name}", lambda p=dest, s=specs: eval_done(p, s),
-                 lambda c=cmd, s=f"evaluate:{name}": run_cmd(s, c, root))
+
+        def run(data=data, kind=kind, dest=dest, specs=specs, name=name):
+            cmd = python("train.evaluate", "--data", str(data), "--kind", kind, "--out", str(dest),
+                         "--max-side", str(chosen_max_side(plan)))
+            for s in specs:
+                cmd += ["--method", s]
+            if ev.limit and kind != "mit":
+                cmd += ["--limit", str(ev.limit)]
+            run_cmd(f"evaluate:{name}", cmd, root)
+        plan.add(f"evaluate:{name}", lambda p=dest, s=specs: eval_done(p, s), run)
 
 
 def build_plan(cfg: ExperimentConfig, out: Path, root: Path) -> Plan:

@@ -11,7 +11,13 @@ from tqdm import tqdm
 
 from train.evaluation.annotations import AnnotationError
 from train.realdata import classify
-from train.realdata.build import BuildParams, build, classify_items, open_source, parse_photo_range
+from train.realdata.build import (
+    BuildParams,
+    build,
+    classify_items,
+    open_source,
+    parse_photo_range,
+)
 from train.realdata.items import ItemParams, extract_items, photo_of
 from train.realdata.labels import Label, read_labels
 from train.realdata.parsing import RealDataError

@@ -17,7 +17,7 @@ from train import experiment
 from train.model import release
 from train.predict import Predictor
 
-pytestmark = [pytest.mark.blender, pytest.mark.slow]
+pytestmark = [pytest.mark.blender, pytest.mark.slow, pytest.mark.timeout(2400)]
 
 
 def tiny_config(tmp_path):
