@@ -2,10 +2,11 @@
 # (docs/results.md). Every stage is resumable and skipped when its outputs exist.
 #
 # Default scale: <= 2.5 h of wall time on a 2-core CPU (measured stage times in docs/results.md).
-#   renders  288 at 256² / 32 spp (train 192, val 32, test 64; 8 renders per drape -> 36 drapes):
+#   renders  192 at 256² / 32 spp (train 128, val 32, test 32; 8 renders per drape -> 24 drapes):
 #            the drapes' cloth simulation, not Cycles, sets the pace on 2 cores
-#   training 96² crops of a 112² cache (2.3x supersampled renders), batch 8, a 2.6 M-parameter
-#            generator (width 16: fp16 weights ~5 MB), 1000 steps: the same budget and seed for all
+#   training 64² crops of an 80² cache (3.2x supersampled renders: less Monte Carlo noise in the
+#            shading labels), batch 8, a 2.6 M-parameter generator (width 16: fp16 weights ~5 MB),
+#            800 steps: the same budget and seed for all
 #            three models (a clothinnet step is ~3 unet-clo steps of CPU: it also runs {I_real},
 #            textured crops and the discriminator)
 #   real     CCP photos 0001-0450 give {I_real} / {S_real}, 0451-0500 the validation photos,
@@ -19,10 +20,10 @@ render:
   renders_per_drape: 8
   shard_size: 32
   splits:
-    train: {n: 192, seed: 101}
+    train: {n: 128, seed: 101}
     val: {n: 32, seed: 202}
-    test: {n: 64, seed: 303}
-cache_size: 112
+    test: {n: 32, seed: 303}
+cache_size: 80
 real:
   source: ccp:../shared/data/ccp
   labels: train/realdata/labels/ccp_single_colour.csv
@@ -31,10 +32,10 @@ real:
   test_photos: 0501-0700
 train:
   models: [unet-clo, unet-clo-ad, clothinnet]
-  steps: 1000
+  steps: 800
   threads: 2
   set:
-    - data.size=96
+    - data.size=64
     - data.batch_size=8
     - data.workers=0
     - data.real_workers=0
@@ -51,6 +52,7 @@ evaluate:
   mit: ../shared/data/mit_intrinsic
   max_side: null         # models run at most at this size on photos; null: picked on the real validation photos
   max_side_candidates: [128, 256, 512]
+  validation_tables: false   # also score every method on the validation sets (the report shows them)
   limit: null            # score only the first N images of each test set (null: all)
 report:
   qualitative: 6         # real test photos in the qualitative figure

@@ -33,8 +33,8 @@ class RenderSection:
     renders_per_drape: int = bounded(8, 1, 10_000)
     shard_size: int = bounded(32, 1, 100_000)
     set: tuple[str, ...] = ()                 # extra cloth_render.generate --set overrides
-    splits: dict[str, Split] = field(default_factory=lambda: {"train": Split(192, 101), "val": Split(32, 202),
-                                                              "test": Split(64, 303)})
+    splits: dict[str, Split] = field(default_factory=lambda: {"train": Split(128, 101), "val": Split(32, 202),
+                                                              "test": Split(32, 303)})
 
     def __post_init__(self):
         missing = {"train", "val", "test"} - set(self.splits)
@@ -57,7 +57,7 @@ class RealSection:
 @dataclass(frozen=True)
 class TrainSection:
     models: tuple[str, ...] = ("unet-clo", "unet-clo-ad", "clothinnet")
-    steps: int = bounded(1000, 1)
+    steps: int = bounded(800, 1)
     threads: int = bounded(2, 0, 1024)        # torch threads (0: torch's default)
     set: tuple[str, ...] = ()                 # train.fit --set overrides, the same for every model
 
@@ -70,6 +70,7 @@ class EvaluateSection:
     # mean (F_R + F_S) / 2 of the trained models on the real VALIDATION photos (never the test set).
     max_side: Optional[int] = None
     max_side_candidates: tuple[int, ...] = (128, 256, 512)
+    validation_tables: bool = False       # also score every method on the validation sets
     limit: Optional[int] = None
 
 
@@ -81,7 +82,7 @@ class ReportSection:
 @dataclass(frozen=True)
 class ExperimentConfig:
     render: RenderSection = field(default_factory=RenderSection)
-    cache_size: int = bounded(112, 16, 8192)
+    cache_size: int = bounded(80, 16, 8192)
     real: RealSection = field(default_factory=RealSection)
     train: TrainSection = field(default_factory=TrainSection)
     evaluate: EvaluateSection = field(default_factory=EvaluateSection)

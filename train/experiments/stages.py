@@ -195,6 +195,8 @@ def eval_sets(plan: Plan) -> dict[str, tuple[Path, str]]:
             "real-val": (out / "real" / "val" / "annotated", "annotated"),
             "synthetic-test": (out / "render" / "test", "shards"),
             "real-test": (out / "real" / "test" / "annotated", "annotated")}
+    if not plan.cfg.evaluate.validation_tables:
+        sets = {k: v for k, v in sets.items() if not k.endswith("-val") or k == "real-val"}
     if plan.cfg.evaluate.mit:
         sets["mit"] = (plan.cfg.resolve(plan.cfg.evaluate.mit), "mit")
     return sets
@@ -250,6 +252,8 @@ def add_evaluate(plan: Plan, root: Path) -> None:
         plan.add("select:max_side", lambda: (plan.out / "eval" / "select.json").exists(),
                  lambda: select_max_side(plan, root))
     for name, (data, kind) in eval_sets(plan).items():
+        if name == "real-val" and not ev.validation_tables:
+            continue   # used by select:max_side only
         dest = plan.out / "eval" / f"{name}.json"
         specs = method_specs(plan, kind)
 

@@ -3,7 +3,9 @@
 Approximate by construction (docs/realdata.md):
 - regions R_c: one per single-colour item, its mask eroded by `region_erode_px`
   so that parsing masks that overshoot the garment by a pixel or two do not
-  pull the garment's outline (a reflectance/occlusion edge) into E_S;
+  pull the garment's outline (a reflectance/occlusion edge) into E_S; plus the
+  constant-reflectance parts of the other items (uniform chroma, no texture:
+  train/realdata/parts.py), as the paper's annotators marked parts of garments;
 - E_R (as `reflectance_edge_mask_rle`): bands of half-width `edge_px` on both
   sides of the boundary between two parsed person segments (connected pieces of
   any non-background label: garments, skin, hair, shoes...) whose colours differ
@@ -24,6 +26,7 @@ import scipy.ndimage as ndi
 from train.evaluation import annotations
 from train.realdata.groups import EXCLUDE
 from train.realdata.items import Item
+from train.realdata.parts import PartParams, uniform_parts
 from train.realdata.parsing import ParsedPhoto, present_labels
 
 BACKGROUND_NAMES = frozenset({"null", "background", "bg"})
@@ -38,6 +41,7 @@ class AnnotateParams:
     min_delta_e: float = 20.0    # "clearly different colour", CIELAB ΔE*ab (1976)
     min_strip_pixels: int = 30   # shorter shared boundaries are too short to judge
     canny: annotations.CannySettings = field(default_factory=annotations.CannySettings)
+    parts: PartParams = field(default_factory=PartParams)
 
 
 def _disk(r: int) -> np.ndarray:
@@ -123,13 +127,33 @@ def region_masks(photo: ParsedPhoto, single: list[Item], params: AnnotateParams 
     return out
 
 
+def part_masks(photo: ParsedPhoto, others: list[Item], params: AnnotateParams = AnnotateParams()
+               ) -> list[tuple[Item, np.ndarray]]:
+    """(item, full-size mask) for each constant-reflectance part of the items that are not single-colour."""
+    if not params.parts.enabled:
+        return []
+    h, w = photo.labels.shape
+    out = []
+    for item in others:
+        y0, x0, y1, x1 = item.bbox
+        for part in uniform_parts(item, photo.image, params.parts):
+            full = np.zeros((h, w), bool)
+            full[y0:y1, x0:x1] = part
+            out.append((item, full))
+    return out
+
+
 def annotate(photo: ParsedPhoto, single: list[Item], image_name: str,
-             params: AnnotateParams = AnnotateParams()) -> tuple[annotations.Annotation, dict]:
-    """The annotation of `photo` (image file `image_name` beside the JSON) and a summary for the manifest."""
-    if any(i.group == EXCLUDE for i in single):
+             params: AnnotateParams = AnnotateParams(), others: list[Item] = ()) -> tuple[annotations.Annotation, dict]:
+    """The annotation of `photo` (image file `image_name` beside the JSON) and a summary for the manifest.
+
+    `single`: single-colour items (whole regions); `others`: the rest, searched for uniform parts."""
+    if any(i.group == EXCLUDE for i in list(single) + list(others)):
         raise ValueError("excluded labels cannot be regions")
     h, w = photo.labels.shape
     regions = region_masks(photo, single, params)
+    n_whole = len(regions)
+    regions += part_masks(photo, list(others), params)
     band, pairs = reflectance_edge_mask(photo, params)
     ann = annotations.Annotation(
         height=h, width=w, source="auto-parsing",
@@ -137,7 +161,8 @@ def annotate(photo: ParsedPhoto, single: list[Item], image_name: str,
                       for k, (_, m) in enumerate(regions)),
         canny=params.canny, image=image_name,
         reflectance_edge_mask_rle=annotations.rle_encode(band))
-    summary = {"regions": {str(k + 1): it.item_id for k, (it, _) in enumerate(regions)},
+    summary = {"regions": {str(k + 1): it.item_id + ("" if k < n_whole else "#part") for k, (it, _) in enumerate(regions)},
+               "part_regions": len(regions) - n_whole,
                "region_pixels": int(sum(int(m.sum()) for _, m in regions)),
                "edge_band_pixels": int(band.sum()),
                "boundaries_judged": len(pairs), "boundaries_kept": sum(p.kept for p in pairs)}

@@ -192,8 +192,9 @@ def build(source_spec: str, out: str | Path, labels: dict[str, Label] | None = N
                 sheets["S_real"].ids.append(it.item_id)
             records.append(r.record(photo.image_path.name))
         single = [r.item for r in results if r.single]
+        others = [r.item for r in results if not r.single]
         image_name = photo_id + photo.image_path.suffix.lower()
-        ann, summary = annotate(photo, single, image_name, params.annotate)
+        ann, summary = annotate(photo, single, image_name, params.annotate, others)
         if summary["regions"] or summary["edge_band_pixels"]:
             shutil.copyfile(photo.image_path, dirs["annotated"] / image_name)
             annotations.save(ann, dirs["annotated"] / f"{photo_id}.json")
@@ -243,4 +244,5 @@ def _counts(records: list[dict], n_small: int, n_frag: int, n_photos: int, n_una
             "dropped_small": n_small, "dropped_fragments": n_frag,
             "by_group": dict(sorted(by_group.items())),
             "annotated_photos": len(annotated),
-            "annotated_regions": sum(len(a["regions"]) for a in annotated.values())}
+            "annotated_regions": sum(len(a["regions"]) for a in annotated.values()),
+            "part_regions": sum(a.get("part_regions", 0) for a in annotated.values())}

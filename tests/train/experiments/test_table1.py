@@ -40,7 +40,7 @@ def tiny_config(tmp_path):
                           "data.shuffle_buffer=4", "model.width=8", "model.depth=3", "model.max_width=32",
                           "model.disc_width=8", "optim.epochs=100", "run.log_every=1", "run.ckpt_every=2",
                           "run.image_every=100", "run.precision=fp32", "run.channels_last=false"]},
-        "evaluate": {"mit": str(mit), "max_side": 64},
+        "evaluate": {"mit": str(mit), "max_side_candidates": [32, 64], "validation_tables": True},
         "report": {"qualitative": 2},
     }
     path = tmp_path / "tiny.yaml"
@@ -61,7 +61,9 @@ def test_table1_runs_end_to_end_resumes_and_releases(tmp_path):
     assert test_ids and not train_ids & test_ids
     # every table and figure
     md = (docs / "results.md").read_text()
+    assert json.loads((out / "eval/select.json").read_text())["max_side"] in (32, 64)
     for heading in ("Real clothing photos", "Synthetic test split", "MIT Intrinsic Images", "Stages and wall time",
+                    "Validation: real", "picked on the real validation photos",
                     "Acc_R^(E_S)", "RegionError_S", "+ Grad constraint (ClothInNet)", "Retinex (colour)"):
         assert heading in md, heading
     for fig in ("loss_curves.png", "qualitative.png"):

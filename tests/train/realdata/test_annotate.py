@@ -66,7 +66,7 @@ def test_annotation_regions_are_eroded_single_colour_items_and_validate():
     region[43:67, 18:42] = True                  # rows 40..69, cols 15..44 eroded by 3 px
     np.testing.assert_array_equal(annotations.rle_decode(d["regions"][0]["mask_rle"]), region)
     np.testing.assert_array_equal(annotations.rle_decode(d["reflectance_edge_mask_rle"]), band_0001())
-    assert summary == {"regions": {"1": "0001_skirt_1"}, "region_pixels": 24 * 24,
+    assert summary == {"regions": {"1": "0001_skirt_1"}, "part_regions": 0, "region_pixels": 24 * 24,
                        "edge_band_pixels": int(band_0001().sum()), "boundaries_judged": 2, "boundaries_kept": 2}
     assert d["canny"] == {"low": 20.0, "high": 50.0, "aperture": 3, "l2gradient": True, "blur_sigma": 1.0}
 
