@@ -53,7 +53,9 @@ evaluate:
   max_side: null         # models run at most at this size on photos; null: picked on the real validation photos
   max_side_candidates: [128, 256, 512]
   validation_tables: false   # also score every method on the validation sets (the report shows them)
-  limit: null            # score only the first N images of each test set (null: all)
+  # Score the first N images of each test set in id order (null: all). Retinex's two Poisson solves
+  # cost ~2-3 s a photo on 2 cores even with multigrid; 80 photos keep the default run in budget.
+  limit: 80
 report:
   qualitative: 6         # real test photos in the qualitative figure
 paper:
@@ -68,3 +70,4 @@ paper:
   - train.threads=0
   - train.set=[data.size=256, data.workers=4, data.real_workers=1, data.shuffle_buffer=256, optim.epochs=80, run.log_every=20, run.image_every=500, run.ckpt_every=1000]
   - evaluate.max_side_candidates=[256, 512, 1024]
+  - evaluate.limit=null
