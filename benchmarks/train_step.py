@@ -76,7 +76,7 @@ def one_setting(a) -> dict:
     if a.data:
         stream = data.ShardStream(data.resolve_shards([a.data]), cfg.data, cfg.run.seed, 0, 1, cfg.loss.mask_threshold)
         reals = fit.real_streams(cfg, rt, 0)
-        it = fit.batches(cfg, stream, reals, rt)
+        it = endless(cfg, stream, reals, rt, fit)
         cache = []
         for i in range(a.warmup + a.steps):
             if i == a.warmup:
@@ -100,6 +100,15 @@ def one_setting(a) -> dict:
     wall, c1 = time.perf_counter() - t0, tree_cpu()
     res["tensors"] = {"s_per_step": wall / a.steps, "user": (c1[0] - c0[0]) / a.steps, "sys": (c1[1] - c0[1]) / a.steps}
     return res
+
+
+def endless(cfg, stream, reals, rt, fit):
+    """fit.batches over epoch after epoch: a small stand-in set must not run out mid-timing."""
+    epoch = 0
+    while True:
+        stream.set_position(epoch, 0)
+        yield from fit.batches(cfg, stream, reals, rt)
+        epoch += 1
 
 
 def _tensors(cfg) -> tuple[dict, dict]:
