@@ -58,6 +58,11 @@ class RenderSection:
     passes: tuple[str, ...] = tuple(p.value for p in DEFAULT_PASSES)
     # Adaptive sampling changes the noise per pixel but keeps the identity; off keeps runs comparable.
     adaptive_sampling: bool = False
+    # none: store Cycles' passes (exact, noisy at low spp). shading: denoise the light (OIDN guided
+    # by albedo and normals), store shading = denoised and image = albedo x shading
+    # (cloth_render/dataset/denoise.py; README "Throughput"). Add image_noisy / shading_noisy to
+    # `passes` to keep Cycles' own passes beside them.
+    denoise: Literal["none", "shading"] = "none"
 
     def __post_init__(self):
         for name in self.passes:
@@ -68,6 +73,12 @@ class RenderSection:
         missing = {"image", "albedo", "shading", "alpha"} - set(self.passes)
         if missing:
             raise ValueError(f"passes: must include {sorted(missing)}")
+        if self.denoise == "shading" and "normal" not in self.passes:
+            raise ValueError("passes: denoise: shading needs 'normal' (the denoiser's guide)")
+        noisy = sorted({"image_noisy", "shading_noisy"} & set(self.passes))
+        if noisy and self.denoise == "none":
+            raise ValueError(f"passes: {noisy} only exist with denoise: shading "
+                             f"(without denoising they would equal image / shading)")
 
 
 @dataclass(frozen=True)

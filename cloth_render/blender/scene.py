@@ -7,7 +7,7 @@ import numpy as np
 
 from cloth_render.blender import materials, render
 from cloth_render.config import RenderSection
-from cloth_render.dataset.passes import Pass
+from cloth_render.dataset.passes import Pass, rendered
 from cloth_render.scene.desc import CameraDesc, MeshDesc, SceneDesc, Variant
 
 MAX_POINT_LIGHTS = 256
@@ -68,8 +68,8 @@ class BlenderScene:
     def __init__(self, desc: SceneDesc, render_cfg: RenderSection, passes: tuple[Pass, ...]):
         desc.validate()
         self.scene = reset()
-        self.passes = passes
-        render.configure(self.scene, render_cfg, passes)
+        self.passes = rendered(passes)   # noisy copies are taken after the render, not by Cycles
+        render.configure(self.scene, render_cfg, self.passes)
         self.world = materials.hemisphere_world(self.scene)
         self.objects: dict[str, bpy.types.Object] = {}
         self.slots: dict[str, list[bpy.types.Material]] = {}

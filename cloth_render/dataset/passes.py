@@ -20,6 +20,10 @@ class Pass(str, Enum):
     NORMAL = "normal"        # world-space unit normals (Z-up)
     DEPTH = "depth"          # camera-space distance along the view axis, metres; 0 = background
     UV = "uv"                # garment UV (flat coordinates, metres); only when asked for
+    # With render.denoise: shading, Cycles' own (noisy) image and shading, kept on request for
+    # research (the stored image/shading are then albedo x denoised shading and the denoised shading).
+    IMAGE_NOISY = "image_noisy"
+    SHADING_NOISY = "shading_noisy"
 
 
 class Storage(str, Enum):
@@ -61,7 +65,18 @@ PASSES: dict[Pass, PassSpec] = {
     # Depth in half would quantise to ~2 mm at 3 m: keep float.
     Pass.DEPTH: PassSpec(Pass.DEPTH, ("Z",), Storage.FLOAT, ("Depth",)),
     Pass.UV: PassSpec(Pass.UV, ("U", "V"), Storage.FLOAT, ("UV",)),
+    Pass.IMAGE_NOISY: PassSpec(Pass.IMAGE_NOISY, RGB, Storage.HALF, ("Combined",), follows_precision=True),
+    Pass.SHADING_NOISY: PassSpec(Pass.SHADING_NOISY, RGB, Storage.HALF, ("DiffDir", "DiffInd"),
+                                 follows_precision=True),
 }
+
+# Passes that are not rendered themselves but kept copies of a rendered pass before denoising.
+NOISY_OF: dict[Pass, Pass] = {Pass.IMAGE_NOISY: Pass.IMAGE, Pass.SHADING_NOISY: Pass.SHADING}
+
+
+def rendered(passes: tuple[Pass, ...]) -> tuple[Pass, ...]:
+    """The passes Cycles must produce for `passes` (noisy copies come from their source pass)."""
+    return tuple(p for p in passes if p not in NOISY_OF)
 
 # Passes every sample carries; UV is opt-in (used by texture tests and debugging).
 DEFAULT_PASSES: tuple[Pass, ...] = (

@@ -15,7 +15,7 @@ from dataclasses import dataclass, field
 from pathlib import Path
 
 from cloth_render.config import RunConfig
-from cloth_render.dataset import intrinsics, shards
+from cloth_render.dataset import denoise, intrinsics, shards
 from cloth_render.dataset.passes import Pass
 from cloth_render.pipeline import faults
 from cloth_render.pipeline.drape_jobs import DrapeOutcome, Prefetcher, simulate_group
@@ -95,25 +95,45 @@ class Worker:
                 timing.add("check", t0)
                 self.run.log("render_rejected", index=index, attempt=attempt, reason=raw.reason())
                 continue
-            img, alb, shd = intrinsics.for_storage(p[Pass.IMAGE], p[Pass.ALBEDO], p[Pass.SHADING],
-                                                   self.cfg.render.precision)
-            stored = intrinsics.check(img, alb, shd, p[Pass.ALPHA])
+            t0 = timing.add("check", t0)
+            p, seconds_denoise = self.denoised(p)
+            t0 = timing.add("denoise", t0)
+            p, stored = self.for_storage(p)
             if not stored.ok:
                 timing.add("check", t0)
                 self.run.log("render_rejected", index=index, attempt=attempt, reason="stored: " + stored.reason())
                 continue
-            p = dict(p, **{Pass.IMAGE: img, Pass.ALBEDO: alb, Pass.SHADING: shd})
             spec = SampleSpec(sample_key(self.run.run_id, index), self.run.run_id, drape, v,
                               render_settings(self.cfg))
             meta = {"spec": spec.to_dict(), "realised": realised, "versions": self.versions,
                     "identity": {"max_rel_error_float32": raw.max_rel_error,
                                  "max_rel_error_stored": stored.max_rel_error},
-                    "seconds": {"cycles": res.seconds_cycles}}
+                    "seconds": {"cycles": res.seconds_cycles, "denoise": seconds_denoise}}
             members = shards.encode_sample(shards.Sample(spec.key, p, meta), self.cfg.render.precision,
                                            self.cfg.render.compression)
             timing.add("encode", t0)
             return members
         return None
+
+    def denoised(self, p: dict) -> tuple[dict, float]:
+        """render.denoise: shading replaces image and shading (the identity was checked on Cycles'
+        own passes first, so a broken material still fails there, before the denoiser hides it)."""
+        if self.cfg.render.denoise == "none":
+            return p, 0.0
+        d = denoise.apply(p)
+        return d.passes, d.seconds
+
+    def for_storage(self, p: dict) -> tuple[dict, intrinsics.IdentityReport]:
+        """Round the triple (and the noisy pair, if kept) with the identity kept; only asked-for passes."""
+        prec = self.cfg.render.precision
+        img, alb, shd = intrinsics.for_storage(p[Pass.IMAGE], p[Pass.ALBEDO], p[Pass.SHADING], prec)
+        out = dict(p, **{Pass.IMAGE: img, Pass.ALBEDO: alb, Pass.SHADING: shd})
+        if Pass.IMAGE_NOISY in self.passes or Pass.SHADING_NOISY in self.passes:
+            # The noisy pair is stored like a plain render: image_noisy = albedo x shading_noisy too.
+            n_img, _, n_shd = intrinsics.for_storage(p[Pass.IMAGE_NOISY], p[Pass.ALBEDO], p[Pass.SHADING_NOISY], prec)
+            out[Pass.IMAGE_NOISY], out[Pass.SHADING_NOISY] = n_img, n_shd
+        out = {k: v for k, v in out.items() if k in self.passes}
+        return out, intrinsics.check(img, alb, shd, p[Pass.ALPHA])
 
     # --------------------------------------------------------------- shards
     def _groups(self, shard_id: int | None, n: int) -> dict[int, list[int]]:

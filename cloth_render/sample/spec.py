@@ -156,7 +156,8 @@ def render_settings(cfg: RunConfig) -> dict:
     return {"resolution": r.resolution, "samples": r.samples, "device": r.device,
             "max_bounces": r.max_bounces, "diffuse_bounces": r.diffuse_bounces,
             "pixel_filter_width": r.pixel_filter_width, "precision": r.precision,
-            "compression": r.compression, "adaptive_sampling": r.adaptive_sampling}
+            "compression": r.compression, "adaptive_sampling": r.adaptive_sampling,
+            "denoise": r.denoise}
 
 
 def draw_sample(cfg: RunConfig, libs: Libraries, run_id: str, index: int, panel_groups: tuple[int, ...],

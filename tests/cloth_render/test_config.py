@@ -26,6 +26,11 @@ def test_bundled_configs_load():
     ("render:\n  device: TPU\n", "render.device", "must be one of"),
     ("render:\n  passes: [image, albedo, shading, alpha, glow]\n", "render", "unknown pass 'glow'"),
     ("bogus: {}\n", "bogus", "unknown key"),
+    ("render:\n  denoise: image\n", "render.denoise", "must be one of ['none', 'shading']"),
+    ("render:\n  passes: [image, albedo, shading, alpha, shading_noisy]\n", "render",
+     "only exist with denoise: shading"),
+    ("render:\n  denoise: shading\n  passes: [image, albedo, shading, alpha]\n", "render",
+     "needs 'normal'"),
 ])
 def test_bad_values_name_file_and_key(tmp_path, text, key, what):
     p = write(tmp_path, text)
