@@ -9,7 +9,7 @@ bpy = pytest.importorskip("bpy")
 
 from cloth_render.blender.scene import BlenderScene  # noqa: E402
 from cloth_render.config import RenderSection  # noqa: E402
-from cloth_render.dataset import intrinsics  # noqa: E402
+from cloth_render.dataset import denoise, intrinsics  # noqa: E402
 from cloth_render.dataset.passes import DEFAULT_PASSES, Pass  # noqa: E402
 from cloth_render.sample import camera as cam  # noqa: E402
 from cloth_render.scene.desc import (  # noqa: E402  # noqa: E402
@@ -60,22 +60,69 @@ def pixel_grid(scale=4.0):
     return np.meshgrid(xs, -xs)  # row 0 at the top = +y
 
 
-def test_lambertian_plane_under_one_point_light():
-    light = (0.3, -0.2, 1.0)
-    power = 100.0
-    lighting = LightingSpec(0.0, 0.0, 0.0, (PointLight(light, power, 0.0, 0.0),))
-    out = render([plane()], lighting, top_down())
-    shading = out.passes[Pass.SHADING]
+LIGHT, POWER = (0.3, -0.2, 1.0), 100.0
+
+
+def assert_analytic_point_light_shading(shading, channel=0):
     x, y = pixel_grid()
-    r2 = (x - light[0]) ** 2 + (y - light[1]) ** 2 + light[2] ** 2
-    expected = power / (4 * math.pi ** 2) * (light[2] / np.sqrt(r2)) / r2
-    ratio = shading[..., 0] / expected
+    r2 = (x - LIGHT[0]) ** 2 + (y - LIGHT[1]) ** 2 + LIGHT[2] ** 2
+    expected = POWER / (4 * math.pi ** 2) * (LIGHT[2] / np.sqrt(r2)) / r2
+    ratio = shading[..., channel] / expected
     # Interior pixels: the pixel filter averages a smooth function, so a ~1 % spread is expected.
     inner = ratio[4:-4, 4:-4]
     assert abs(np.median(inner) - 1.0) < 0.01
     assert np.abs(inner - 1.0).max() < 0.03
-    np.testing.assert_allclose(shading[..., 0], shading[..., 2], rtol=1e-5)  # white light
+
+
+def test_lambertian_plane_under_one_point_light():
+    lighting = LightingSpec(0.0, 0.0, 0.0, (PointLight(LIGHT, POWER, 0.0, 0.0),))
+    out = render([plane()], lighting, top_down())
+    assert_analytic_point_light_shading(out.passes[Pass.SHADING])
+    np.testing.assert_allclose(out.passes[Pass.SHADING][..., 0], out.passes[Pass.SHADING][..., 2], rtol=1e-5)
     np.testing.assert_allclose(out.passes[Pass.ALBEDO][4:-4, 4:-4], 0.5, rtol=1e-5)
+
+
+def denoised_and_stored(out):
+    """render.denoise: shading as the worker does it: denoise, then round for storage."""
+    d = denoise.apply(out.passes).passes
+    np.testing.assert_array_equal(d[Pass.IMAGE], d[Pass.ALBEDO] * d[Pass.SHADING])  # exact before rounding
+    stored = intrinsics.for_storage(d[Pass.IMAGE], d[Pass.ALBEDO], d[Pass.SHADING], "half")
+    rep = intrinsics.check(*stored, d[Pass.ALPHA])
+    assert rep.ok and rep.n_foreground == RES * RES, rep.reason()
+    for arr in stored:
+        assert np.isfinite(arr).all()
+    assert (stored[2] > 0).all()
+    return d, stored
+
+
+def test_denoised_plane_under_one_point_light_keeps_its_analytic_shading():
+    pytest.importorskip("pyoidn")
+    lighting = LightingSpec(0.0, 0.0, 0.0, (PointLight(LIGHT, POWER, 0.0, 0.0),))
+    out = render([plane()], lighting, top_down(), samples=4)
+    d, _ = denoised_and_stored(out)
+    # OIDN does not keep a grey input exactly grey (~1 % chroma inside): every channel must
+    # match the analytic shading on its own.
+    for c in range(3):
+        assert_analytic_point_light_shading(d[Pass.SHADING], c)
+
+
+def test_denoised_shading_has_no_step_at_a_sharp_albedo_edge():
+    pytest.importorskip("pyoidn")
+    # Two half planes meeting at x = 0 (a pixel boundary): dark on the left, bright on the right,
+    # under a soft point light and a sky; the true shading is smooth across the seam.
+    halves = [MeshDesc(n, np.array([[x0, -2, 0], [x1, -2, 0], [x1, 2, 0], [x0, 2, 0]], np.float32),
+                       np.array([[0, 1, 2], [0, 2, 3]], np.int32), 2, smooth=False)
+              for n, x0, x1 in (("left", -2.0, 0.0), ("right", 0.0, 2.0))]
+    mats = {"left": (Material("dark", (0.04, 0.04, 0.04)),), "right": (Material("bright", (0.8, 0.7, 0.6)),)}
+    lighting = LightingSpec(0.4, 0.1, 0.0, (PointLight((0.0, 0.5, 1.5), 80.0, 0.5, 0.0),))
+    out = render(halves, lighting, top_down(), mats, samples=4)
+    d, stored = denoised_and_stored(out)
+    shd = stored[2].astype(np.float32)[8:-8, :, 1]
+    left, right = shd[:, RES // 2 - 3:RES // 2].mean(), shd[:, RES // 2:RES // 2 + 3].mean()
+    assert abs(right / left - 1.0) < 0.02, (left, right)
+    # ...and the albedo edge itself is kept, sharp (2 px of pixel filter), in the stored albedo
+    alb = stored[1].astype(np.float32)[8:-8, :, 1]
+    assert alb[:, 8:RES // 2 - 2].max() < 0.05 and alb[:, RES // 2 + 2:-8].min() > 0.65
 
 
 def test_hemisphere_light_lights_up_facing_plane_fully_and_down_facing_by_ground_fraction():
