@@ -108,3 +108,32 @@ def test_a_top_over_a_bottom_renders_both_layers(tmp_path):
         assert {1, 2, 3} <= set(np.unique(p[Pass.SEGMENTATION]))      # skin, shorts, t-shirt
         rep = intrinsics.check(p[Pass.IMAGE], p[Pass.ALBEDO], p[Pass.SHADING], p[Pass.ALPHA])
         assert rep.ok, rep.reason()
+
+
+def test_denoised_run_records_the_mode_keeps_the_identity_and_the_noisy_passes(reference, tmp_path):
+    pytest.importorskip("pyoidn")
+    from cloth_render.dataset import validate
+
+    ref_out, cache = reference
+    passes = "[image,albedo,shading,alpha,seg,normal,depth,image_noisy,shading_noisy]"
+    out = tmp_path / "denoised"
+    r = generate(out, 4, "--set", "render.denoise=shading", "--set", f"render.passes={passes}", cache=cache)
+    assert r.returncode == 0, r.stdout + r.stderr
+    problems, _ = validate.validate(out, progress=False)
+    assert not problems, problems
+    # Keys carry the run id (the config hash, which the denoise mode changes): match by index.
+    ref = {k.split("-")[-1]: shards.decode_sample(k, m) for k, m in dataset(ref_out).items()}
+    for key, members in dataset(out).items():
+        s = shards.decode_sample(key, members)
+        p = s.passes
+        assert s.meta["spec"]["render"]["denoise"] == "shading" and s.meta["seconds"]["denoise"] > 0
+        for img, shd in ((Pass.IMAGE, Pass.SHADING), (Pass.IMAGE_NOISY, Pass.SHADING_NOISY)):
+            rep = intrinsics.check(p[img], p[Pass.ALBEDO], p[shd], p[Pass.ALPHA])
+            assert rep.ok and rep.n_foreground > 100, rep.reason()
+        # Same seeds as the plain reference run: the noisy passes are exactly what it stored,
+        # the albedo is untouched, and the label is what changed.
+        plain = ref[key.split("-")[-1]].passes
+        np.testing.assert_array_equal(p[Pass.IMAGE_NOISY], plain[Pass.IMAGE])
+        np.testing.assert_array_equal(p[Pass.ALBEDO], plain[Pass.ALBEDO])
+        assert not np.array_equal(p[Pass.SHADING], plain[Pass.SHADING])
+        assert ref[key.split("-")[-1]].meta["spec"]["render"]["denoise"] == "none"
