@@ -88,7 +88,8 @@ def pick(root: Path, count: int, seed: int = 0) -> list[shards.Sample]:
 def collect_stats(root: Path) -> dict:
     index = shards.load_index(root)
     st = {"garment_type": Counter(), "texture": Counter(), "pose": Counter(), "lights": Counter(),
-          "seconds_cycles": [], "resolution": Counter(), "spp": Counter(), "versions": {}}
+          "seconds_cycles": [], "resolution": Counter(), "spp": Counter(), "denoise": Counter(),
+          "seconds_denoise": [], "versions": {}}
     for name in sorted(index["shards"]):
         for key, members in shards.iter_shard(root / "shards" / name):
             meta = json.loads(members[f"{key}.json"])
@@ -102,6 +103,8 @@ def collect_stats(root: Path) -> dict:
             st["lights"][len(spec["variant"]["lighting"]["points"])] += 1
             st["resolution"][spec["render"].get("resolution")] += 1
             st["spp"][spec["render"].get("samples")] += 1
+            st["denoise"][spec["render"].get("denoise", "none")] += 1   # older runs: no key, no denoiser
+            st["seconds_denoise"].append(meta.get("seconds", {}).get("denoise", 0.0))
             st["seconds_cycles"].append(meta.get("seconds", {}).get("cycles", float("nan")))
             st["versions"] = meta.get("versions", {})
     st["index"] = index
@@ -146,6 +149,18 @@ def bar_plot(counter: Counter, title: str, path: Path) -> None:
     plt.close(fig)
 
 
+def label_line(st: dict) -> str:
+    """What the image and shading are: Cycles' own passes, or albedo x denoised shading."""
+    if set(st["denoise"]) <= {"none"}:
+        return ("- labels: Cycles' passes as rendered (render.denoise: none): image = albedo × shading "
+                "exactly, shading carries the path-tracing noise of its samples per pixel")
+    dn = np.asarray(st["seconds_denoise"], float)
+    return (f"- labels: render.denoise: shading on {st['denoise'].get('shading', 0)} samples: shading = "
+            f"Intel Open Image Denoise of Cycles' light passes (guided by normals), image = albedo × "
+            f"denoised shading (exact by construction, not Cycles' own image); denoising "
+            f"{dn.mean() if dn.size else float('nan'):.2f} s per image")
+
+
 def dataset_card(root: Path, out: Path, load_textures: Callable | None = None) -> Path:
     st = collect_stats(root)
     index = st["index"]
@@ -176,6 +191,7 @@ def dataset_card(root: Path, out: Path, load_textures: Callable | None = None) -
         f"worker time per image: {sum(worker.values()) / max(n, 1):.2f} s "
         f"({', '.join(f'{k} {v / max(n, 1):.2f}' for k, v in worker.most_common())}); "
         f"cloth simulation beside it: {sim / max(n, 1):.2f} s per image",
+        label_line(st),
         f"- garment types: {len(st['garment_type'])}; textures used: {len(st['texture'])} "
         f"from {len(families)} families; poses: {len(st['pose'])}",
         "- software: " + ", ".join(f"{k} {v}" for k, v in sorted(st["versions"].items())), "",

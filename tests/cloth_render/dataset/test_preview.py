@@ -30,3 +30,13 @@ def test_sheet_and_card_from_data(tmp_path):
     stats = preview.collect_stats(tmp_path / "d")
     assert stats["garment_type"] == {"tshirt": 6} and sum(stats["lights"].values()) == 6
     assert len(stats["pose"]) == 3
+
+
+def test_card_says_what_the_image_is_in_each_denoise_mode(tmp_path):
+    make_dataset(tmp_path / "d", n_shards=1, per_shard=2)
+    stats = preview.collect_stats(tmp_path / "d")
+    assert stats["denoise"] == {"none": 2}            # specs without the key: plain renders
+    assert "render.denoise: none" in preview.label_line(stats)
+    stats.update(denoise={"shading": 2}, seconds_denoise=[0.25, 0.35])
+    line = preview.label_line(stats)
+    assert "image = albedo × denoised shading" in line and "0.30 s per image" in line
