@@ -155,7 +155,8 @@ def run_scenes(args) -> tuple[list[dict], dict]:
                 print(f"scene {i} done ({len(rows)} rows)", flush=True)
         finally:
             bs.close()
-    return rows, {"config": str(args.config), "resolution": args.resolution, "ref_spp": args.ref_spp,
+    cfg_name = args.config.relative_to(ROOT) if args.config.is_relative_to(ROOT) else args.config
+    return rows, {"config": str(cfg_name), "resolution": args.resolution, "ref_spp": args.ref_spp,
                   "scenes": sorted({r["scene"] for r in rows}), "cpu_count": os.cpu_count(),
                   "render_device": cfg.render.device}
 

@@ -98,6 +98,7 @@ def plot(summary, path: Path) -> None:
     import matplotlib
 
     matplotlib.use("Agg")
+    import matplotlib.ticker
     import matplotlib.pyplot as plt
 
     fig, axes = plt.subplots(1, 2, figsize=(10, 4))
@@ -111,6 +112,7 @@ def plot(summary, path: Path) -> None:
             for r, xi in zip(rows, x):
                 ax.annotate(str(r["spp"]), (xi, r[key]), fontsize=7, xytext=(3, 3), textcoords="offset points")
         ax.set_xscale("log")
+        ax.xaxis.set_minor_formatter(matplotlib.ticker.NullFormatter())   # minor labels overlap
         ax.set_xlabel("images / hour (log)")
         ax.set_ylabel(label)
         ax.grid(alpha=0.3)

@@ -15,6 +15,9 @@ render:
   diffuse_bounces: 6
   precision: half
   compression: zip
+  # none until the full benchmarks/render_quality.py run (8 scenes, 512², 1024-spp reference) is
+  # in: the reduced run (README "Throughput", 128², 2 scenes) reached neither goal in full.
+  denoise: none
 lighting:
   n_point_lights: [10, 20]
   point_power_w: [20, 300]
