@@ -86,12 +86,36 @@ def stage_section(plan: Plan) -> list[str]:
     return lines
 
 
+def render_wall(run_dir: Path) -> tuple[float, int]:
+    """(seconds, sessions) the generator ran on a split, from its own event log: each session from its
+    run_start to its last event (a session killed mid-shard ends at its last logged event)."""
+    path = run_dir / "log" / "events.jsonl"
+    if not path.exists():
+        return float("nan"), 0
+    total, start, last, sessions = 0.0, None, None, 0
+    for line in path.read_text().splitlines():
+        e = json.loads(line)
+        if e.get("event") == "run_start":
+            if start is not None:
+                total += last - start
+            start = last = e["t"]
+            sessions += 1
+        elif start is not None:
+            last = e["t"]
+    if start is not None:
+        total += last - start
+    return total, sessions
+
+
 def data_section(plan: Plan) -> list[str]:
     out, lines = plan.out, []
     dis = out / "render" / "disjoint.json"
     r = plan.cfg.render
     lines.append(f"- Renders: {r.resolution}² / {r.samples} spp, {r.renders_per_drape} renders per drape, "
                  f"config `{r.config}`; splits " + ", ".join(f"{k} {v.n} (seed {v.seed})" for k, v in r.splits.items()) + ".")
+    walls = {k: render_wall(out / "render" / k) for k in r.splits}
+    lines.append("- Render wall time per split (the generator's event log, summed over its sessions): "
+                 + ", ".join(f"{k} {s / 60:.0f} min in {n} session(s)" for k, (s, n) in walls.items()) + ".")
     if dis.exists():
         d = json.loads(dis.read_text())
         lines.append(f"- Drapes per split: {d['drapes']}; drapes (outfit, body, pose) shared between splits: "
