@@ -69,8 +69,11 @@ def coverage(result: dict, annotated: Path) -> dict:
     """Photos with E_S / E_R, regions per photo: how much of the real test set the metric sees."""
     items = result["methods"][0]["per_item"]
     n = len(items)
-    with_es = sum(math.isfinite(r.get("Acc_R^ES", math.nan)) for r in items)
-    with_er = sum(math.isfinite(r.get("Acc_S^ER", math.nan)) for r in items)
+    def present(r, key):   # NaN is written as null in the JSON
+        v = r.get(key)
+        return v is not None and math.isfinite(v)
+    with_es = sum(present(r, "Acc_R^ES") for r in items)
+    with_er = sum(present(r, "Acc_S^ER") for r in items)
     regions = [len(json.loads(p.read_text()).get("regions", [])) for p in sorted(annotated.glob("*.json"))]
     return {"photos": n, "with_E_S": with_es, "with_E_R": with_er,
             "regions_per_photo": float(np.mean(regions)) if regions else 0.0}
