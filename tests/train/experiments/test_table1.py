@@ -80,7 +80,7 @@ def test_table1_runs_end_to_end_resumes_and_releases(tmp_path):
     assert rerun and all(r["status"] == "skipped" for r in rerun)
     # released weights: fp16, safe to load, and they predict on a rendered sample
     files = sorted(models.glob("*.pt"))
-    assert [f.name.rsplit("-", 1)[0] for f in files] == ["clothinnet", "unet-clo", "unet-clo-ad"]
+    assert sorted(f.name.rsplit("-", 1)[0] for f in files) == ["clothinnet", "unet-clo", "unet-clo-ad"]
     assert (models / "README.md").exists()
     sample = next(shards.read_shard(shards.shard_paths(out / "render/test")[0]))
     for f in files:
