@@ -52,6 +52,7 @@ class RealSection:
     train_photos: str = "0001-0450"
     val_photos: str = "0451-0500"
     test_photos: str = "0501-0700"
+    min_area: int = bounded(2000, 1)          # items smaller than this many pixels are dropped (550 px photos)
 
 
 @dataclass(frozen=True)

@@ -142,7 +142,7 @@ def add_real(plan: Plan, root: Path) -> None:
     for name, photos in (("train", rs.train_photos), ("val", rs.val_photos), ("test", rs.test_photos)):
         dest = plan.out / "real" / name
         cmd = python("train.realdata", "build", "--source", resolved_source(plan.cfg), "--out", str(dest),
-                     "--photos", photos, "--force")
+                     "--photos", photos, "--min-area", str(rs.min_area), "--force")
         if rs.labels:
             cmd += ["--labels", str(plan.cfg.resolve(rs.labels))]
         plan.add(f"real:{name}", lambda d=dest: (d / "manifest.json").exists(),

@@ -12,7 +12,7 @@ import yaml
 from cloth_render.dataset import shards
 from cloth_render.dataset.passes import Pass
 from tests.helpers.intrinsic_scene import write_mit_object
-from tests.helpers.realdata_fixture import write_ccp
+from tests.helpers.realdata_fixture import MIN_AREA, write_ccp
 from train import experiment
 from train.model import release
 from train.predict import Predictor
@@ -34,7 +34,7 @@ def tiny_config(tmp_path):
                               "test": {"n": 2, "seed": 13}}},
         "cache_size": 72,
         "real": {"source": f"ccp:{ccp}", "labels": None, "train_photos": "0001-0001",
-                 "val_photos": "0002-0002", "test_photos": "0003-0004"},
+                 "val_photos": "0002-0002", "test_photos": "0003-0004", "min_area": MIN_AREA},
         "train": {"steps": 3, "threads": 1,
                   "set": ["data.size=64", "data.batch_size=2", "data.workers=0", "data.real_workers=0",
                           "data.shuffle_buffer=4", "model.width=8", "model.depth=3", "model.max_width=32",
