@@ -241,8 +241,11 @@ def select_max_side(plan: Plan, root: Path) -> None:
                 cmd += ["--method", s]
             run_cmd(f"select:max_side {px}", cmd, root)
         rows = json.loads(dest.read_text())["methods"]
-        scores[px] = sum((r["summary"]["F_R"] + r["summary"]["F_S"]) / 2 for r in rows) / len(rows)
-    best = max(scores, key=lambda px: scores[px])
+        # NaN (no E_R / E_S anywhere) is written as null: such a row does not vote
+        f = [(r["summary"]["F_R"] + r["summary"]["F_S"]) / 2 for r in rows
+             if r["summary"].get("F_R") is not None and r["summary"].get("F_S") is not None]
+        scores[px] = sum(f) / len(f) if f else float("-inf")
+    best = max(scores, key=lambda px: scores[px])   # ties and all-NaN: the first candidate
     (plan.out / "eval" / "select.json").write_text(json.dumps({"max_side": best, "mean_F": scores}, indent=1))
 
 
