@@ -4,9 +4,10 @@
         --out docs/render_quality
 
 On paper-config scenes (sample indices spread over --drapes simulated drapes) a high-spp plain
-render is the reference (cached in --cache, so reruns only render the settings). Every setting
-renders the same scene with the sample's own seed; the two denoising variants
-(cloth_render/dataset/denoise.py: SOURCE_SHADING, SOURCE_IMAGE) denoise the same noisy render.
+render is the reference (cached in --cache, with each scene's rows: a killed run resumes at the
+next scene). Every setting renders the same scene with the sample's own seed; the denoising variants
+(cloth_render/dataset/denoise.py: SOURCE_SHADING with and without clean_aux, SOURCE_IMAGE) denoise
+the same noisy render.
 Seconds per image = Cycles + readback + denoising + rounding and encoding for the shard (what the
 worker pays per image, without the drape simulation, which runs beside it and is the same for
 every setting). Figures per setting, averaged over scenes (benchmarks/quality_metrics.py): images
@@ -33,8 +34,10 @@ ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 
-import quality_metrics as qm  # noqa: E402
+import quality_metrics as qm
 
+# (name in the table, denoise source, clean_aux): the same noisy render denoised three ways.
+VARIANTS = (("shading", "shading", False), ("shading, clean aux", "shading", True), ("image", "image", False))
 METRICS = ("psnr_S", "ssim_S", "psnr_I", "ssim_I", "logS_rms", "tex_corr", "edge_energy", "crease_kept")
 
 
@@ -115,15 +118,28 @@ def measure_scene(bs, cfg, index: int, seed: int, args, cache: Path) -> list[dic
         res = render_at(bs, spp, seed)
         p = res.passes
         base = res.seconds_cycles + res.seconds_readback + store_seconds(cfg, p)
-        for source in denoise.SOURCES:
+        for name, source, clean_aux in VARIANTS:
             t0 = time.perf_counter()
             shd = denoise.denoised_shading(p[Pass.IMAGE], p[Pass.ALBEDO], p[Pass.SHADING], p[Pass.NORMAL],
-                                           p[Pass.ALPHA], source)
+                                           p[Pass.ALPHA], source, clean_aux)
             img = p[Pass.ALBEDO] * shd
             sec = base + time.perf_counter() - t0
-            rows.append({"scene": index, "mode": "denoised", "source": source, "spp": spp, "seconds": sec,
+            rows.append({"scene": index, "mode": "denoised", "source": name, "spp": spp, "seconds": sec,
                          **qm.label_metrics(shd, img, ref, m)})
     return rows
+
+
+def rows_path(cfg, index: int, args) -> Path:
+    """Where a scene's rows are kept: a killed run resumes at the next scene."""
+    settings = f"{cfg.content_hash()}-{index}-{args.ref_spp}-{args.plain_spp}-{args.denoised_spp}-{args.max_spp}"
+    return args.cache / f"rows-{hashlib.sha256(settings.encode()).hexdigest()[:16]}.json"
+
+
+def save_rows(path: Path, rows: list[dict]) -> None:
+    path.parent.mkdir(parents=True, exist_ok=True)
+    tmp = path.with_suffix(".tmp")
+    tmp.write_text(json.dumps(rows))
+    tmp.replace(path)
 
 
 def run_scenes(args) -> tuple[list[dict], dict]:
@@ -139,6 +155,12 @@ def run_scenes(args) -> tuple[list[dict], dict]:
     av = get_model()
     rows: list[dict] = []
     for group, indices in scene_indices(cfg, args.scenes, args.drapes).items():
+        done = {i: rows_path(cfg, i, args) for i in indices}
+        if all(p.exists() for p in done.values()):
+            for i, p in done.items():
+                rows += json.loads(p.read_text())
+            print(f"drape group {group}: {len(indices)} scene(s) from {args.cache}")
+            continue
         out = simulate_group(cfg, libs, group)
         if out.spec is None:
             print(f"drape group {group} failed its gates ({out.reasons}); skipping {len(indices)} scene(s)")
@@ -150,8 +172,13 @@ def run_scenes(args) -> tuple[list[dict], dict]:
             for i in indices:
                 v = draw_variant(cfg, libs, i, out.spec, groups)
                 var, _ = compose.variant(out.spec, v, ds, libs.textures, cfg.render.resolution)
+                if done[i].exists():
+                    rows += json.loads(done[i].read_text())
+                    continue
                 bs.apply(var)
-                rows += measure_scene(bs, cfg, i, var.seed, args, args.cache)
+                scene = measure_scene(bs, cfg, i, var.seed, args, args.cache)
+                save_rows(done[i], scene)
+                rows += scene
                 print(f"scene {i} done ({len(rows)} rows)", flush=True)
         finally:
             bs.close()

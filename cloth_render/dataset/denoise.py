@@ -42,27 +42,29 @@ class Denoised:
     seconds: float
 
 
-def _oidn(color: np.ndarray, albedo: np.ndarray, normal: np.ndarray) -> np.ndarray:
+def _oidn(color: np.ndarray, albedo: np.ndarray, normal: np.ndarray, clean_aux: bool) -> np.ndarray:
     import pyoidn
 
     c = np.ascontiguousarray(np.maximum(color, 0.0), np.float32)   # HDR input must be >= 0
     a = np.ascontiguousarray(np.clip(albedo, 0.0, 1.0), np.float32)
     n = np.ascontiguousarray(np.clip(normal, -1.0, 1.0), np.float32)
-    # hdr: shading is unbounded radiance; aux images are prefiltered (clean_aux False) because
-    # at 4-16 spp antialiased albedo/normal edges still carry sampling noise.
-    return np.asarray(pyoidn.denoise(c, a, n, hdr=True), np.float32)
+    # hdr: shading is unbounded radiance. By default the aux images are prefiltered (clean_aux
+    # False) because at 4-16 spp antialiased albedo/normal edges still carry sampling noise;
+    # clean_aux=True trusts them as they are (benchmarks/render_quality.py compares both).
+    return np.asarray(pyoidn.denoise(c, a, n, hdr=True, clean_aux=clean_aux), np.float32)
 
 
 def denoised_shading(image: np.ndarray, albedo: np.ndarray, shading: np.ndarray,
-                     normal: np.ndarray, alpha: np.ndarray, source: str = DEFAULT_SOURCE) -> np.ndarray:
+                     normal: np.ndarray, alpha: np.ndarray, source: str = DEFAULT_SOURCE,
+                     clean_aux: bool = False) -> np.ndarray:
     """The denoised shading (HxWx3 float32, >= 0, finite) from one render's noisy passes."""
     if source not in SOURCES:
         raise ValueError(f"denoise source must be one of {SOURCES}, got {source!r}")
     cover = np.repeat(np.clip(np.asarray(alpha, np.float32).reshape(shading.shape[:2]), 0, 1)[..., None], 3, -1)
     if source == SOURCE_SHADING:
-        out = _oidn(shading, cover, normal)
+        out = _oidn(shading, cover, normal, clean_aux)
     else:
-        lit = _oidn(image, albedo, normal)
+        lit = _oidn(image, albedo, normal, clean_aux)
         out = np.asarray(shading, np.float32).copy()   # kept where albedo is zero (image is zero there)
         nz = albedo > 0
         out[nz] = lit[nz] / albedo[nz]
