@@ -3,7 +3,9 @@
 # Parameters are graded to each body at drape time (made to measure); ranges live in
 # cloth_render/garments/templates/<type>.py.  External meshes: add entries like
 #   - {id: my-coat, type: external, role: outer, source: meshes/coat.obj, fabric: wool_suiting}
-outfits: {dress_probability: 0.25, outer_probability: 0.2}
+# Outfit odds from the CCP training photos 0001-0450 (pixel labels over 500 px): 50 % wear a
+# coat, blazer, jacket, suit, cardigan or cape over the rest; 28 % a dress or romper.
+outfits: {dress_probability: 0.3, outer_probability: 0.5}
 models:
 - id: tshirt-000
   type: tshirt
@@ -401,3 +403,435 @@ models:
   type: shorts
   fabric: cotton_jersey
   params: {inseam: 0.381, waist_ease_cm: 4.792, hip_ease_cm: 9.473, drop_cm: 2.096, hem_ease_cm: 16.787}
+- id: tank-000
+  type: tank
+  fabric: cotton_jersey
+  params: {length: 0.888, chest_ease_cm: 9.52, armhole_drop_cm: 3.45, neck_ease_cm: 6.242, neck_depth_cm: 12.579, strap_in_cm: 6.345, hem_flare_cm: 2.111}
+- id: tank-001
+  type: tank
+  fabric: silk
+  params: {length: 0.774, chest_ease_cm: 2.389, armhole_drop_cm: 2.605, neck_ease_cm: 3.927, neck_depth_cm: 10.876, strap_in_cm: 4.877, hem_flare_cm: 2.114}
+- id: tank-002
+  type: tank
+  fabric: silk
+  params: {length: 0.9, chest_ease_cm: 9.224, armhole_drop_cm: 1.882, neck_ease_cm: 5.883, neck_depth_cm: 17.839, strap_in_cm: 7.213, hem_flare_cm: 1.239}
+- id: tank-003
+  type: tank
+  fabric: cotton_jersey
+  params: {length: 0.831, chest_ease_cm: 3.296, armhole_drop_cm: 3.263, neck_ease_cm: 6.101, neck_depth_cm: 13.275, strap_in_cm: 3.421, hem_flare_cm: 3.934}
+- id: tank-004
+  type: tank
+  fabric: linen
+  params: {length: 0.828, chest_ease_cm: 4.511, armhole_drop_cm: 2.067, neck_ease_cm: 3.461, neck_depth_cm: 9.209, strap_in_cm: 7.354, hem_flare_cm: 3.723}
+- id: tank-005
+  type: tank
+  fabric: cotton_jersey
+  params: {length: 0.356, chest_ease_cm: 6.119, armhole_drop_cm: 3.862, neck_ease_cm: 3.25, neck_depth_cm: 12.536, strap_in_cm: 3.695, hem_flare_cm: 2.917}
+- id: tank-006
+  type: tank
+  fabric: cotton_jersey
+  params: {length: 0.512, chest_ease_cm: 3.715, armhole_drop_cm: 2.142, neck_ease_cm: 6.365, neck_depth_cm: 12.263, strap_in_cm: 6.824, hem_flare_cm: 1.466}
+- id: tank-007
+  type: tank
+  fabric: cotton_jersey
+  params: {length: 0.938, chest_ease_cm: 6.507, armhole_drop_cm: 1.518, neck_ease_cm: 4.303, neck_depth_cm: 9.848, strap_in_cm: 7.537, hem_flare_cm: 0.452}
+- id: tank-008
+  type: tank
+  fabric: linen
+  params: {length: 0.333, chest_ease_cm: 7.096, armhole_drop_cm: 2.947, neck_ease_cm: 3.698, neck_depth_cm: 17.596, strap_in_cm: 7.608, hem_flare_cm: 1.954}
+- id: tank-009
+  type: tank
+  fabric: cotton_jersey
+  params: {length: 0.421, chest_ease_cm: 6.812, armhole_drop_cm: 2.294, neck_ease_cm: 6.126, neck_depth_cm: 9.256, strap_in_cm: 6.415, hem_flare_cm: 3.768}
+- id: tank-010
+  type: tank
+  fabric: cotton_jersey
+  params: {length: 0.955, chest_ease_cm: 9.176, armhole_drop_cm: 1.599, neck_ease_cm: 3.094, neck_depth_cm: 16.808, strap_in_cm: 3.241, hem_flare_cm: 3.699}
+- id: tank-011
+  type: tank
+  fabric: cotton_jersey
+  params: {length: 0.492, chest_ease_cm: 3.836, armhole_drop_cm: 2.52, neck_ease_cm: 6.413, neck_depth_cm: 10.47, strap_in_cm: 6.0, hem_flare_cm: 1.364}
+- id: blazer-000
+  type: blazer
+  fabric: linen
+  params: {length: 1.455, chest_ease_cm: 16.639, waist_ease_cm: 14.422, hip_ease_cm: 12.339, armhole_drop_cm: 6.586, shoulder_ext_cm: 2.327, neck_ease_cm: 2.106, neck_depth_cm: 27.772, sleeve_length: 0.871,
+    sleeve_ease_cm: 10.401, cuff_ease_cm: 11.379, lapel_cm: 6.1, collar_cm: 6.101}
+- id: blazer-001
+  type: blazer
+  fabric: linen
+  params: {length: 1.302, chest_ease_cm: 15.265, waist_ease_cm: 14.673, hip_ease_cm: 12.825, armhole_drop_cm: 6.23, shoulder_ext_cm: 2.533, neck_ease_cm: 2.753, neck_depth_cm: 19.02, sleeve_length: 0.946,
+    sleeve_ease_cm: 14.74, cuff_ease_cm: 9.705, lapel_cm: 6.816, collar_cm: 6.491}
+- id: blazer-002
+  type: blazer
+  fabric: wool_suiting
+  params: {length: 0.944, chest_ease_cm: 14.902, waist_ease_cm: 14.926, hip_ease_cm: 13.954, armhole_drop_cm: 7.173, shoulder_ext_cm: 1.436, neck_ease_cm: 3.978, neck_depth_cm: 20.786, sleeve_length: 0.871,
+    sleeve_ease_cm: 13.194, cuff_ease_cm: 10.535, lapel_cm: 8.096, collar_cm: 6.678}
+- id: blazer-003
+  type: blazer
+  fabric: wool_suiting
+  params: {length: 1.255, chest_ease_cm: 16.34, waist_ease_cm: 12.709, hip_ease_cm: 17.891, armhole_drop_cm: 7.815, shoulder_ext_cm: 1.008, neck_ease_cm: 3.908, neck_depth_cm: 23.405, sleeve_length: 0.864,
+    sleeve_ease_cm: 14.742, cuff_ease_cm: 9.445, lapel_cm: 8.118, collar_cm: 4.352}
+- id: blazer-004
+  type: blazer
+  fabric: cotton_poplin
+  params: {length: 1.498, chest_ease_cm: 14.536, waist_ease_cm: 17.074, hip_ease_cm: 10.062, armhole_drop_cm: 7.627, shoulder_ext_cm: 2.067, neck_ease_cm: 2.959, neck_depth_cm: 21.609, sleeve_length: 0.956,
+    sleeve_ease_cm: 12.349, cuff_ease_cm: 11.905, lapel_cm: 7.474, collar_cm: 5.93}
+- id: blazer-005
+  type: blazer
+  fabric: linen
+  params: {length: 1.387, chest_ease_cm: 15.457, waist_ease_cm: 12.495, hip_ease_cm: 15.829, armhole_drop_cm: 5.751, shoulder_ext_cm: 1.787, neck_ease_cm: 2.593, neck_depth_cm: 26.973, sleeve_length: 0.946,
+    sleeve_ease_cm: 11.887, cuff_ease_cm: 11.674, lapel_cm: 7.721, collar_cm: 5.595}
+- id: blazer-006
+  type: blazer
+  fabric: wool_suiting
+  params: {length: 0.941, chest_ease_cm: 13.499, waist_ease_cm: 16.104, hip_ease_cm: 16.947, armhole_drop_cm: 5.384, shoulder_ext_cm: 2.496, neck_ease_cm: 3.77, neck_depth_cm: 26.215, sleeve_length: 0.864,
+    sleeve_ease_cm: 13.054, cuff_ease_cm: 9.038, lapel_cm: 8.069, collar_cm: 6.084}
+- id: blazer-007
+  type: blazer
+  fabric: wool_suiting
+  params: {length: 0.904, chest_ease_cm: 15.576, waist_ease_cm: 16.446, hip_ease_cm: 10.203, armhole_drop_cm: 6.449, shoulder_ext_cm: 1.535, neck_ease_cm: 2.635, neck_depth_cm: 22.599, sleeve_length: 0.93,
+    sleeve_ease_cm: 14.521, cuff_ease_cm: 10.794, lapel_cm: 7.71, collar_cm: 5.449}
+- id: blazer-008
+  type: blazer
+  fabric: cotton_poplin
+  params: {length: 1.375, chest_ease_cm: 17.833, waist_ease_cm: 17.829, hip_ease_cm: 14.712, armhole_drop_cm: 5.4, shoulder_ext_cm: 1.588, neck_ease_cm: 3.927, neck_depth_cm: 18.491, sleeve_length: 0.886,
+    sleeve_ease_cm: 13.397, cuff_ease_cm: 10.274, lapel_cm: 6.812, collar_cm: 5.394}
+- id: blazer-009
+  type: blazer
+  fabric: wool_suiting
+  params: {length: 1.479, chest_ease_cm: 13.824, waist_ease_cm: 10.789, hip_ease_cm: 11.801, armhole_drop_cm: 7.525, shoulder_ext_cm: 2.844, neck_ease_cm: 2.379, neck_depth_cm: 18.314, sleeve_length: 0.954,
+    sleeve_ease_cm: 10.437, cuff_ease_cm: 9.68, lapel_cm: 7.403, collar_cm: 6.845}
+- id: blazer-010
+  type: blazer
+  fabric: wool_suiting
+  params: {length: 1.316, chest_ease_cm: 15.55, waist_ease_cm: 17.616, hip_ease_cm: 13.759, armhole_drop_cm: 6.4, shoulder_ext_cm: 1.907, neck_ease_cm: 3.535, neck_depth_cm: 27.168, sleeve_length: 0.916,
+    sleeve_ease_cm: 13.366, cuff_ease_cm: 10.205, lapel_cm: 6.758, collar_cm: 5.931}
+- id: blazer-011
+  type: blazer
+  fabric: wool_suiting
+  params: {length: 1.399, chest_ease_cm: 17.459, waist_ease_cm: 11.755, hip_ease_cm: 16.233, armhole_drop_cm: 7.183, shoulder_ext_cm: 1.261, neck_ease_cm: 2.429, neck_depth_cm: 22.955, sleeve_length: 0.906,
+    sleeve_ease_cm: 13.086, cuff_ease_cm: 9.021, lapel_cm: 8.805, collar_cm: 5.428}
+- id: coat-000
+  type: coat
+  fabric: fleece
+  params: {length: 0.694, chest_ease_cm: 22.236, armhole_drop_cm: 8.378, shoulder_ext_cm: 2.14, neck_ease_cm: 3.809, neck_depth_cm: 17.773, sleeve_length: 0.906, sleeve_ease_cm: 15.445, cuff_ease_cm: 12.865,
+    hem_flare_cm: 13.063, closed: 0.677}
+- id: coat-001
+  type: coat
+  fabric: denim
+  params: {length: 0.207, chest_ease_cm: 18.335, armhole_drop_cm: 7.065, shoulder_ext_cm: 2.102, neck_ease_cm: 3.034, neck_depth_cm: 15.24, sleeve_length: 0.927, sleeve_ease_cm: 15.954, cuff_ease_cm: 10.879,
+    hem_flare_cm: 9.549, closed: 0.035}
+- id: coat-002
+  type: coat
+  fabric: denim
+  params: {length: 0.698, chest_ease_cm: 23.505, armhole_drop_cm: 7.587, shoulder_ext_cm: 2.251, neck_ease_cm: 3.574, neck_depth_cm: 17.568, sleeve_length: 0.854, sleeve_ease_cm: 15.076, cuff_ease_cm: 12.144,
+    hem_flare_cm: 7.879, closed: 0.69}
+- id: coat-003
+  type: coat
+  fabric: wool_suiting
+  params: {length: 0.601, chest_ease_cm: 16.396, armhole_drop_cm: 8.986, shoulder_ext_cm: 1.418, neck_ease_cm: 3.896, neck_depth_cm: 10.002, sleeve_length: 0.93, sleeve_ease_cm: 14.224, cuff_ease_cm: 14.344,
+    hem_flare_cm: 14.196, closed: 0.102}
+- id: coat-004
+  type: coat
+  fabric: wool_suiting
+  params: {length: 0.297, chest_ease_cm: 20.352, armhole_drop_cm: 6.051, shoulder_ext_cm: 1.53, neck_ease_cm: 3.291, neck_depth_cm: 12.994, sleeve_length: 0.854, sleeve_ease_cm: 17.087, cuff_ease_cm: 11.379,
+    hem_flare_cm: 9.624, closed: 0.946}
+- id: coat-005
+  type: coat
+  fabric: wool_suiting
+  params: {length: 0.407, chest_ease_cm: 20.194, armhole_drop_cm: 6.272, shoulder_ext_cm: 1.531, neck_ease_cm: 3.429, neck_depth_cm: 21.452, sleeve_length: 0.906, sleeve_ease_cm: 16.783, cuff_ease_cm: 10.339,
+    hem_flare_cm: 11.95, closed: 0.926}
+- id: coat-006
+  type: coat
+  fabric: leather
+  params: {length: 0.32, chest_ease_cm: 25.15, armhole_drop_cm: 8.588, shoulder_ext_cm: 0.599, neck_ease_cm: 4.096, neck_depth_cm: 19.299, sleeve_length: 0.954, sleeve_ease_cm: 14.844, cuff_ease_cm: 11.551,
+    hem_flare_cm: 11.703, closed: 0.998}
+- id: coat-007
+  type: coat
+  fabric: leather
+  params: {length: 0.412, chest_ease_cm: 22.617, armhole_drop_cm: 8.836, shoulder_ext_cm: 2.337, neck_ease_cm: 3.041, neck_depth_cm: 20.884, sleeve_length: 0.911, sleeve_ease_cm: 14.175, cuff_ease_cm: 10.858,
+    hem_flare_cm: 14.399, closed: 0.663}
+- id: coat-008
+  type: coat
+  fabric: leather
+  params: {length: 0.259, chest_ease_cm: 22.969, armhole_drop_cm: 8.671, shoulder_ext_cm: 2.369, neck_ease_cm: 4.108, neck_depth_cm: 13.661, sleeve_length: 0.969, sleeve_ease_cm: 15.994, cuff_ease_cm: 13.329,
+    hem_flare_cm: 17.264, closed: 0.528}
+- id: coat-009
+  type: coat
+  fabric: denim
+  params: {length: 0.531, chest_ease_cm: 23.335, armhole_drop_cm: 6.816, shoulder_ext_cm: 1.805, neck_ease_cm: 3.082, neck_depth_cm: 21.65, sleeve_length: 0.942, sleeve_ease_cm: 13.214, cuff_ease_cm: 10.527,
+    hem_flare_cm: 8.882, closed: 0.903}
+- id: coat-010
+  type: coat
+  fabric: denim
+  params: {length: 0.359, chest_ease_cm: 18.299, armhole_drop_cm: 6.721, shoulder_ext_cm: 1.815, neck_ease_cm: 4.37, neck_depth_cm: 20.595, sleeve_length: 0.948, sleeve_ease_cm: 12.703, cuff_ease_cm: 14.964,
+    hem_flare_cm: 9.976, closed: 0.871}
+- id: coat-011
+  type: coat
+  fabric: wool_suiting
+  params: {length: 0.597, chest_ease_cm: 22.505, armhole_drop_cm: 6.854, shoulder_ext_cm: 1.871, neck_ease_cm: 2.944, neck_depth_cm: 15.601, sleeve_length: 0.94, sleeve_ease_cm: 15.852, cuff_ease_cm: 10.093,
+    hem_flare_cm: 7.014, closed: 0.05}
+- id: cardigan-000
+  type: cardigan
+  fabric: cotton_jersey
+  params: {length: 0.607, chest_ease_cm: 11.208, armhole_drop_cm: 8.21, shoulder_drop_cm: 0.01, neck_ease_cm: 4.303, neck_depth_cm: 20.687, sleeve_length: 0.846, sleeve_ease_cm: 8.425, cuff_ease_cm: 6.924,
+    hem_flare_cm: 0.958}
+- id: cardigan-001
+  type: cardigan
+  fabric: cotton_jersey
+  params: {length: 1.208, chest_ease_cm: 18.267, armhole_drop_cm: 7.81, shoulder_drop_cm: 2.723, neck_ease_cm: 2.881, neck_depth_cm: 25.115, sleeve_length: 0.915, sleeve_ease_cm: 12.567, cuff_ease_cm: 5.148,
+    hem_flare_cm: 2.426}
+- id: cardigan-002
+  type: cardigan
+  fabric: fleece
+  params: {length: 0.672, chest_ease_cm: 15.821, armhole_drop_cm: 7.669, shoulder_drop_cm: 2.504, neck_ease_cm: 3.003, neck_depth_cm: 13.323, sleeve_length: 0.901, sleeve_ease_cm: 13.243, cuff_ease_cm: 7.747,
+    hem_flare_cm: 3.236}
+- id: cardigan-003
+  type: cardigan
+  fabric: wool_knit
+  params: {length: 0.954, chest_ease_cm: 12.396, armhole_drop_cm: 8.961, shoulder_drop_cm: 1.679, neck_ease_cm: 3.173, neck_depth_cm: 12.3, sleeve_length: 0.9, sleeve_ease_cm: 9.874, cuff_ease_cm: 5.973,
+    hem_flare_cm: 1.282}
+- id: cardigan-004
+  type: cardigan
+  fabric: wool_knit
+  params: {length: 1.303, chest_ease_cm: 20.159, armhole_drop_cm: 6.047, shoulder_drop_cm: 2.367, neck_ease_cm: 3.486, neck_depth_cm: 21.204, sleeve_length: 0.87, sleeve_ease_cm: 8.248, cuff_ease_cm: 8.665,
+    hem_flare_cm: 2.946}
+- id: cardigan-005
+  type: cardigan
+  fabric: cotton_jersey
+  params: {length: 1.363, chest_ease_cm: 19.375, armhole_drop_cm: 8.981, shoulder_drop_cm: 0.409, neck_ease_cm: 2.934, neck_depth_cm: 22.566, sleeve_length: 0.918, sleeve_ease_cm: 11.369, cuff_ease_cm: 8.22,
+    hem_flare_cm: 0.536}
+- id: cardigan-006
+  type: cardigan
+  fabric: wool_knit
+  params: {length: 1.563, chest_ease_cm: 14.965, armhole_drop_cm: 8.068, shoulder_drop_cm: 0.106, neck_ease_cm: 3.111, neck_depth_cm: 20.712, sleeve_length: 0.851, sleeve_ease_cm: 15.547, cuff_ease_cm: 6.411,
+    hem_flare_cm: 2.384}
+- id: cardigan-007
+  type: cardigan
+  fabric: wool_knit
+  params: {length: 1.585, chest_ease_cm: 12.744, armhole_drop_cm: 8.279, shoulder_drop_cm: 0.695, neck_ease_cm: 4.135, neck_depth_cm: 24.41, sleeve_length: 0.869, sleeve_ease_cm: 14.657, cuff_ease_cm: 7.393,
+    hem_flare_cm: 1.607}
+- id: cardigan-008
+  type: cardigan
+  fabric: wool_knit
+  params: {length: 0.946, chest_ease_cm: 15.908, armhole_drop_cm: 7.445, shoulder_drop_cm: 0.586, neck_ease_cm: 3.261, neck_depth_cm: 15.445, sleeve_length: 0.942, sleeve_ease_cm: 15.494, cuff_ease_cm: 6.767,
+    hem_flare_cm: 1.961}
+- id: cardigan-009
+  type: cardigan
+  fabric: fleece
+  params: {length: 1.567, chest_ease_cm: 13.518, armhole_drop_cm: 7.573, shoulder_drop_cm: 2.825, neck_ease_cm: 2.366, neck_depth_cm: 18.408, sleeve_length: 0.943, sleeve_ease_cm: 14.909, cuff_ease_cm: 9.712,
+    hem_flare_cm: 1.713}
+- id: cardigan-010
+  type: cardigan
+  fabric: fleece
+  params: {length: 1.094, chest_ease_cm: 21.029, armhole_drop_cm: 7.413, shoulder_drop_cm: 0.252, neck_ease_cm: 4.027, neck_depth_cm: 13.648, sleeve_length: 0.833, sleeve_ease_cm: 8.686, cuff_ease_cm: 7.345,
+    hem_flare_cm: 3.094}
+- id: cardigan-011
+  type: cardigan
+  fabric: cotton_jersey
+  params: {length: 1.465, chest_ease_cm: 10.247, armhole_drop_cm: 8.593, shoulder_drop_cm: 2.297, neck_ease_cm: 4.034, neck_depth_cm: 17.021, sleeve_length: 0.93, sleeve_ease_cm: 10.617, cuff_ease_cm: 8.737,
+    hem_flare_cm: 3.187}
+- id: long_dress-000
+  type: long_dress
+  fabric: cotton_jersey
+  params: {length: 0.844, chest_ease_cm: 9.728, waist_ease_cm: 10.358, hip_ease_cm: 10.811, flare_cm: 31.485, armhole_drop_cm: 5.284, neck_ease_cm: 4.849, neck_depth_cm: 13.952, sleeve_length: 0.822, sleeve_ease_cm: 10.491,
+    cuff_ease_cm: 6.401}
+- id: long_dress-001
+  type: long_dress
+  fabric: wool_knit
+  params: {length: 0.606, chest_ease_cm: 13.044, waist_ease_cm: 10.572, hip_ease_cm: 8.975, flare_cm: 20.689, armhole_drop_cm: 6.713, neck_ease_cm: 2.9, neck_depth_cm: 6.578, sleeve_length: 0.908, sleeve_ease_cm: 11.351,
+    cuff_ease_cm: 5.737}
+- id: long_dress-002
+  type: long_dress
+  fabric: cotton_jersey
+  params: {length: 0.557, chest_ease_cm: 12.941, waist_ease_cm: 7.005, hip_ease_cm: 10.969, flare_cm: 17.193, armhole_drop_cm: 6.82, neck_ease_cm: 3.234, neck_depth_cm: 9.918, sleeve_length: 0.864, sleeve_ease_cm: 11.163,
+    cuff_ease_cm: 6.242}
+- id: long_dress-003
+  type: long_dress
+  fabric: wool_knit
+  params: {length: 0.758, chest_ease_cm: 11.666, waist_ease_cm: 11.816, hip_ease_cm: 7.058, flare_cm: 30.31, armhole_drop_cm: 5.947, neck_ease_cm: 3.787, neck_depth_cm: 7.405, sleeve_length: 0.797, sleeve_ease_cm: 10.886,
+    cuff_ease_cm: 6.48}
+- id: long_dress-004
+  type: long_dress
+  fabric: linen
+  params: {length: 0.721, chest_ease_cm: 13.388, waist_ease_cm: 13.15, hip_ease_cm: 12.299, flare_cm: 12.952, armhole_drop_cm: 5.632, neck_ease_cm: 2.166, neck_depth_cm: 7.422, sleeve_length: 0.812, sleeve_ease_cm: 8.973,
+    cuff_ease_cm: 5.651}
+- id: long_dress-005
+  type: long_dress
+  fabric: linen
+  params: {length: 0.81, chest_ease_cm: 6.108, waist_ease_cm: 9.457, hip_ease_cm: 8.906, flare_cm: 33.116, armhole_drop_cm: 6.353, neck_ease_cm: 2.475, neck_depth_cm: 10.955, sleeve_length: 0.864, sleeve_ease_cm: 13.142,
+    cuff_ease_cm: 7.55}
+- id: long_dress-006
+  type: long_dress
+  fabric: cotton_poplin
+  params: {length: 0.905, chest_ease_cm: 10.184, waist_ease_cm: 12.84, hip_ease_cm: 6.124, flare_cm: 25.186, armhole_drop_cm: 5.587, neck_ease_cm: 4.657, neck_depth_cm: 10.336, sleeve_length: 0.777, sleeve_ease_cm: 13.847,
+    cuff_ease_cm: 6.923}
+- id: long_dress-007
+  type: long_dress
+  fabric: cotton_poplin
+  params: {length: 0.55, chest_ease_cm: 9.764, waist_ease_cm: 15.22, hip_ease_cm: 8.881, flare_cm: 23.091, armhole_drop_cm: 6.844, neck_ease_cm: 3.994, neck_depth_cm: 10.939, sleeve_length: 0.891, sleeve_ease_cm: 13.452,
+    cuff_ease_cm: 11.253}
+- id: long_dress-008
+  type: long_dress
+  fabric: cotton_jersey
+  params: {length: 0.562, chest_ease_cm: 7.973, waist_ease_cm: 8.076, hip_ease_cm: 7.693, flare_cm: 29.253, armhole_drop_cm: 6.215, neck_ease_cm: 4.032, neck_depth_cm: 8.406, sleeve_length: 0.916, sleeve_ease_cm: 13.235,
+    cuff_ease_cm: 8.189}
+- id: long_dress-009
+  type: long_dress
+  fabric: linen
+  params: {length: 0.738, chest_ease_cm: 12.948, waist_ease_cm: 13.17, hip_ease_cm: 9.316, flare_cm: 14.461, armhole_drop_cm: 6.465, neck_ease_cm: 2.443, neck_depth_cm: 8.52, sleeve_length: 0.899, sleeve_ease_cm: 10.782,
+    cuff_ease_cm: 6.322}
+- id: long_dress-010
+  type: long_dress
+  fabric: cotton_poplin
+  params: {length: 0.559, chest_ease_cm: 6.306, waist_ease_cm: 15.773, hip_ease_cm: 10.807, flare_cm: 29.195, armhole_drop_cm: 5.782, neck_ease_cm: 3.293, neck_depth_cm: 7.257, sleeve_length: 0.897, sleeve_ease_cm: 11.974,
+    cuff_ease_cm: 6.964}
+- id: long_dress-011
+  type: long_dress
+  fabric: cotton_poplin
+  params: {length: 0.87, chest_ease_cm: 9.796, waist_ease_cm: 14.799, hip_ease_cm: 12.091, flare_cm: 18.212, armhole_drop_cm: 5.169, neck_ease_cm: 4.714, neck_depth_cm: 5.479, sleeve_length: 0.882, sleeve_ease_cm: 10.425,
+    cuff_ease_cm: 7.172}
+- id: maxi_skirt-000
+  type: maxi_skirt
+  fabric: cotton_jersey
+  params: {length: 0.908, waist_ease_cm: 4.512, hip_ease_cm: 10.383, flare: 0.528, drop_cm: 5.409}
+- id: maxi_skirt-001
+  type: maxi_skirt
+  fabric: linen
+  params: {length: 0.87, waist_ease_cm: 4.85, hip_ease_cm: 9.663, flare: 0.662, drop_cm: 1.543}
+- id: maxi_skirt-002
+  type: maxi_skirt
+  fabric: silk
+  params: {length: 0.945, waist_ease_cm: 3.462, hip_ease_cm: 10.665, flare: 0.83, drop_cm: 2.661}
+- id: maxi_skirt-003
+  type: maxi_skirt
+  fabric: linen
+  params: {length: 0.918, waist_ease_cm: 4.448, hip_ease_cm: 6.82, flare: 0.765, drop_cm: 4.597}
+- id: maxi_skirt-004
+  type: maxi_skirt
+  fabric: cotton_poplin
+  params: {length: 0.922, waist_ease_cm: 2.013, hip_ease_cm: 6.29, flare: 0.5, drop_cm: 2.58}
+- id: maxi_skirt-005
+  type: maxi_skirt
+  fabric: cotton_jersey
+  params: {length: 0.918, waist_ease_cm: 2.712, hip_ease_cm: 9.09, flare: 0.892, drop_cm: 5.423}
+- id: maxi_skirt-006
+  type: maxi_skirt
+  fabric: cotton_jersey
+  params: {length: 0.835, waist_ease_cm: 3.871, hip_ease_cm: 9.907, flare: 0.57, drop_cm: 5.117}
+- id: maxi_skirt-007
+  type: maxi_skirt
+  fabric: cotton_poplin
+  params: {length: 0.876, waist_ease_cm: 2.572, hip_ease_cm: 8.834, flare: 0.538, drop_cm: 4.029}
+- id: maxi_skirt-008
+  type: maxi_skirt
+  fabric: silk
+  params: {length: 0.899, waist_ease_cm: 2.581, hip_ease_cm: 9.342, flare: 0.711, drop_cm: 3.351}
+- id: maxi_skirt-009
+  type: maxi_skirt
+  fabric: linen
+  params: {length: 0.807, waist_ease_cm: 2.726, hip_ease_cm: 7.733, flare: 0.378, drop_cm: 2.942}
+- id: maxi_skirt-010
+  type: maxi_skirt
+  fabric: cotton_jersey
+  params: {length: 0.86, waist_ease_cm: 4.252, hip_ease_cm: 10.399, flare: 0.704, drop_cm: 5.41}
+- id: maxi_skirt-011
+  type: maxi_skirt
+  fabric: chiffon
+  params: {length: 0.874, waist_ease_cm: 3.373, hip_ease_cm: 7.469, flare: 0.568, drop_cm: 0.904}
+- id: jeans-000
+  type: jeans
+  fabric: denim
+  params: {inseam: 0.907, waist_ease_cm: 3.864, hip_ease_cm: 3.015, drop_cm: 7.046, hem_ease_cm: 6.506}
+- id: jeans-001
+  type: jeans
+  fabric: denim
+  params: {inseam: 0.945, waist_ease_cm: 3.338, hip_ease_cm: 5.711, drop_cm: 4.139, hem_ease_cm: 5.451}
+- id: jeans-002
+  type: jeans
+  fabric: denim
+  params: {inseam: 0.979, waist_ease_cm: 1.519, hip_ease_cm: 3.099, drop_cm: 7.183, hem_ease_cm: 10.326}
+- id: jeans-003
+  type: jeans
+  fabric: denim
+  params: {inseam: 0.887, waist_ease_cm: 2.749, hip_ease_cm: 6.517, drop_cm: 4.984, hem_ease_cm: 7.731}
+- id: jeans-004
+  type: jeans
+  fabric: denim
+  params: {inseam: 0.991, waist_ease_cm: 2.982, hip_ease_cm: 4.409, drop_cm: 4.903, hem_ease_cm: 11.655}
+- id: jeans-005
+  type: jeans
+  fabric: wool_suiting
+  params: {inseam: 0.964, waist_ease_cm: 1.557, hip_ease_cm: 4.758, drop_cm: 2.036, hem_ease_cm: 10.832}
+- id: jeans-006
+  type: jeans
+  fabric: denim
+  params: {inseam: 0.887, waist_ease_cm: 2.739, hip_ease_cm: 3.856, drop_cm: 3.7, hem_ease_cm: 10.927}
+- id: jeans-007
+  type: jeans
+  fabric: denim
+  params: {inseam: 0.897, waist_ease_cm: 3.035, hip_ease_cm: 6.569, drop_cm: 2.51, hem_ease_cm: 8.441}
+- id: jeans-008
+  type: jeans
+  fabric: denim
+  params: {inseam: 0.941, waist_ease_cm: 1.817, hip_ease_cm: 6.274, drop_cm: 7.399, hem_ease_cm: 7.413}
+- id: jeans-009
+  type: jeans
+  fabric: denim
+  params: {inseam: 0.932, waist_ease_cm: 3.314, hip_ease_cm: 5.18, drop_cm: 3.768, hem_ease_cm: 6.258}
+- id: jeans-010
+  type: jeans
+  fabric: denim
+  params: {inseam: 0.94, waist_ease_cm: 3.874, hip_ease_cm: 3.765, drop_cm: 7.685, hem_ease_cm: 6.782}
+- id: jeans-011
+  type: jeans
+  fabric: denim
+  params: {inseam: 0.883, waist_ease_cm: 3.013, hip_ease_cm: 3.197, drop_cm: 3.454, hem_ease_cm: 7.593}
+- id: leggings-000
+  type: leggings
+  fabric: wool_knit
+  params: {inseam: 0.986, waist_ease_cm: 2.111, hip_ease_cm: 2.186, drop_cm: 0.748, hem_ease_cm: 5.931}
+- id: leggings-001
+  type: leggings
+  fabric: cotton_jersey
+  params: {inseam: 0.855, waist_ease_cm: 1.844, hip_ease_cm: 3.883, drop_cm: 1.541, hem_ease_cm: 4.281}
+- id: leggings-002
+  type: leggings
+  fabric: cotton_jersey
+  params: {inseam: 0.778, waist_ease_cm: 1.115, hip_ease_cm: 2.444, drop_cm: 0.726, hem_ease_cm: 5.614}
+- id: leggings-003
+  type: leggings
+  fabric: cotton_jersey
+  params: {inseam: 0.779, waist_ease_cm: 2.498, hip_ease_cm: 2.496, drop_cm: 3.697, hem_ease_cm: 3.499}
+- id: leggings-004
+  type: leggings
+  fabric: cotton_jersey
+  params: {inseam: 0.856, waist_ease_cm: 2.132, hip_ease_cm: 3.018, drop_cm: 1.586, hem_ease_cm: 4.724}
+- id: leggings-005
+  type: leggings
+  fabric: cotton_jersey
+  params: {inseam: 0.904, waist_ease_cm: 1.602, hip_ease_cm: 3.348, drop_cm: 0.224, hem_ease_cm: 4.609}
+- id: leggings-006
+  type: leggings
+  fabric: cotton_jersey
+  params: {inseam: 0.902, waist_ease_cm: 2.59, hip_ease_cm: 3.153, drop_cm: 1.903, hem_ease_cm: 2.546}
+- id: leggings-007
+  type: leggings
+  fabric: cotton_jersey
+  params: {inseam: 0.969, waist_ease_cm: 2.032, hip_ease_cm: 2.278, drop_cm: 2.974, hem_ease_cm: 5.727}
+- id: leggings-008
+  type: leggings
+  fabric: cotton_jersey
+  params: {inseam: 0.821, waist_ease_cm: 1.634, hip_ease_cm: 2.531, drop_cm: 1.258, hem_ease_cm: 5.068}
+- id: leggings-009
+  type: leggings
+  fabric: wool_knit
+  params: {inseam: 0.854, waist_ease_cm: 1.729, hip_ease_cm: 3.339, drop_cm: 0.291, hem_ease_cm: 4.816}
+- id: leggings-010
+  type: leggings
+  fabric: wool_knit
+  params: {inseam: 0.816, waist_ease_cm: 1.788, hip_ease_cm: 1.526, drop_cm: 3.663, hem_ease_cm: 5.324}
+- id: leggings-011
+  type: leggings
+  fabric: cotton_jersey
+  params: {inseam: 0.842, waist_ease_cm: 1.206, hip_ease_cm: 2.91, drop_cm: 1.004, hem_ease_cm: 4.067}

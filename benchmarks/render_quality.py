@@ -165,7 +165,8 @@ def run_scenes(args) -> tuple[list[dict], dict]:
         if out.spec is None:
             print(f"drape group {group} failed its gates ({out.reasons}); skipping {len(indices)} scene(s)")
             continue
-        ds = compose.build_scene(out.body, av.faces, av.uv[av.face_uv], out.result.garments)
+        ds = compose.build_scene(out.body, av.faces, av.uv[av.face_uv], out.result.garments,
+                                 compose.thickness_of(out.spec.outfit))
         bs = BlenderScene(ds.desc, cfg.render, tuple(Pass(p) for p in cfg.render.passes))
         groups = tuple(int(g.panel_group.max()) + 1 if len(g.panel_group) else 1 for g in out.result.garments)
         try:

@@ -97,7 +97,8 @@ def naive_one(args, index: int, cache: Path) -> None:
     from cloth_render.avatars.model import get_model
 
     av = get_model()
-    ds = compose.build_scene(out.body, av.faces, av.uv[av.face_uv], out.result.garments)
+    ds = compose.build_scene(out.body, av.faces, av.uv[av.face_uv], out.result.garments,
+                             compose.thickness_of(out.spec.outfit))
     passes = tuple(Pass(p) for p in cfg.render.passes)
     bs = BlenderScene(ds.desc, cfg.render, passes)
     groups = tuple(int(g.panel_group.max()) + 1 for g in out.result.garments)
@@ -141,7 +142,8 @@ def bound(args, tmp: Path) -> dict:
     libs = Libraries.load(cfg)
     out = simulate_group(cfg, libs, 0)
     av = get_model()
-    ds = compose.build_scene(out.body, av.faces, av.uv[av.face_uv], out.result.garments)
+    ds = compose.build_scene(out.body, av.faces, av.uv[av.face_uv], out.result.garments,
+                             compose.thickness_of(out.spec.outfit))
     bs = BlenderScene(ds.desc, cfg.render, tuple(Pass(p) for p in cfg.render.passes))
     groups = tuple(int(g.panel_group.max()) + 1 for g in out.result.garments)
     variants = [compose.variant(out.spec, draw_variant(cfg, libs, i, out.spec, groups), ds, libs.textures,

@@ -90,7 +90,7 @@ def collect_stats(root: Path) -> dict:
     index = shards.load_index(root)
     st = {"garment_type": Counter(), "texture": Counter(), "pose": Counter(), "lights": Counter(),
           "seconds_cycles": [], "resolution": Counter(), "spp": Counter(), "denoise": Counter(),
-          "seconds_denoise": [], "versions": {}}
+          "seconds_denoise": [], "versions": {}, "fit": Counter()}
     for name in sorted(index["shards"]):
         for key, members in shards.iter_shard(root / "shards" / name):
             meta = json.loads(members[f"{key}.json"])
@@ -100,6 +100,8 @@ def collect_stats(root: Path) -> dict:
             for garment in spec["variant"]["textures"]:
                 for c in garment:
                     st["texture"][c["texture_id"]] += 1
+            for f in meta.get("fit", []):     # older runs: no measured fit
+                st["fit"][f"{f['class']} ({f['at']})"] += 1
             st["pose"][spec["drape"]["pose"]["name"]] += 1
             st["lights"][len(spec["variant"]["lighting"]["points"])] += 1
             st["resolution"][spec["render"].get("resolution")] += 1
@@ -169,9 +171,11 @@ def dataset_card(root: Path, out: Path, load_textures: Callable | None = None) -
     plots = {"garment_types.png": (st["garment_type"], "garment types"),
              "texture_families.png": (families, "texture families"),
              "poses.png": (st["pose"], "poses"),
-             "light_counts.png": (st["lights"], "point lights per image")}
+             "light_counts.png": (st["lights"], "point lights per image"),
+             "fit_classes.png": (st["fit"], "garments per fit class (measured ease)")}
     for name, (counter, title) in plots.items():
-        bar_plot(counter, title, out / name)
+        if counter:
+            bar_plot(counter, title, out / name)
     size = sum(p.stat().st_size for p in progress.progress(root).published)
     secs = np.asarray(st["seconds_cycles"], float)
     secs = secs[np.isfinite(secs)]
@@ -195,12 +199,14 @@ def dataset_card(root: Path, out: Path, load_textures: Callable | None = None) -
         label_line(st),
         f"- garment types: {len(st['garment_type'])}; textures used: {len(st['texture'])} "
         f"from {len(families)} families; poses: {len(st['pose'])}",
+        "- fit (measured ease at chest or hip, cloth_render/garments/fit.py): "
+        + (", ".join(f"{k} {v}" for k, v in sorted(st["fit"].items())) or "not recorded (older run)"),
         "- software: " + ", ".join(f"{k} {v}" for k, v in sorted(st["versions"].items())), "",
         "## Licences of the assets used", "",
         *(f"- {k}: {v}" for k, v in ASSET_LICENCES.items()),
         *(f"- textures: {lic} ({c} uses)" for lic, c in sorted(licences.items())), "",
         "## Histograms", "",
-        *(f"![{t}]({rel / name})" for name, (_, t) in plots.items()), "",
+        *(f"![{t}]({rel / name})" for name, (c, t) in plots.items() if c), "",
         "## Contact sheet", "", f"![samples]({rel / 'contact_sheet.png'})", "",
         "Columns: image (tone-mapped), albedo, shading (normalised), segmentation "
         "(skin, garments by layer).", "",

@@ -31,7 +31,7 @@ import io
 import json
 import os
 import time
-from dataclasses import dataclass, replace
+from dataclasses import dataclass, field, replace
 from pathlib import Path
 
 import numpy as np
@@ -41,9 +41,11 @@ from cloth_render.configio import to_dict
 from cloth_render.garments.assemble import PreparedOutfit, prepare_outfit
 from cloth_render.garments.body import BodySurface, vertex_normals
 from cloth_render.garments.fabrics import Fabric, load_fabrics
+from cloth_render.garments.fit import measured_fit
 from cloth_render.garments.gates import GateReport, GateThresholds, measure, weld
 from cloth_render.garments.spec import OutfitSpec
 from cloth_render.garments.start import resolve, welded_start
+from cloth_render.garments.templates import get_template
 from cloth_render.garments.welding import (
     WeldMap,
     flat_edge_lengths,
@@ -86,6 +88,7 @@ class DrapedGarment:
     faces: np.ndarray        # (M, 3) int32
     uv: np.ndarray           # (M, 3, 2) float32 per-corner flat coordinates, metres
     panel_group: np.ndarray  # (M,) int32
+    fit: dict = field(default_factory=dict)  # measured ease and class (garments/fit.py); {} for external meshes
 
 
 @dataclass
@@ -117,7 +120,7 @@ def save_result(path: Path, result: DrapeResult) -> None:
     arrays = {}
     meta = {"key": result.key, "gates": result.gates.to_dict(), "garments": []}
     for i, g in enumerate(result.garments):
-        meta["garments"].append({"model_id": g.model_id, "garment_type": g.garment_type})
+        meta["garments"].append({"model_id": g.model_id, "garment_type": g.garment_type, "fit": g.fit})
         for name in ("vertices", "faces", "uv", "panel_group"):
             arrays[f"g{i}_{name}"] = getattr(g, name)
     arrays["meta"] = np.frombuffer(json.dumps(meta).encode(), np.uint8)
@@ -133,7 +136,8 @@ def load_result(path: Path) -> DrapeResult:
     with np.load(path) as z:
         meta = json.loads(z["meta"].tobytes().decode())
         garments = [DrapedGarment(m["model_id"], m["garment_type"], z[f"g{i}_vertices"], z[f"g{i}_faces"],
-                                  z[f"g{i}_uv"], z[f"g{i}_panel_group"]) for i, m in enumerate(meta["garments"])]
+                                  z[f"g{i}_uv"], z[f"g{i}_panel_group"], m.get("fit", {}))
+                    for i, m in enumerate(meta["garments"])]
     return DrapeResult(garments, GateReport(**meta["gates"]), meta["key"], cached=True)
 
 
@@ -176,7 +180,9 @@ def _cloth_params(prep: PreparedOutfit, s: DrapeSection, n_vertices: int) -> tup
     cloth["quality"] = s.quality_steps
     if s.sewing_force_max > 0:
         cloth["sewing_force_max"] = s.sewing_force_max
-    multi = len(prep.garments) > 1
+    # cloth meets cloth between layers, and on one garment where a facing (lapel, collar) lies
+    # on the panel it is sewn to
+    multi = len(prep.garments) > 1 or any(g.flat is not None and g.flat.has_facings for g in prep.garments)
     collision = {"collision_quality": s.collision_quality, "distance_min": s.collision_distance_m,
                  "friction": main.friction, "use_self_collision": bool(s.self_collision and multi),
                  "self_distance_min": s.self_distance_m, "self_friction": main.self_friction}
@@ -272,7 +278,8 @@ def _result(prep: PreparedOutfit, final: np.ndarray, gates: GateReport, key: str
         n = len(g.start)
         v = final[g.offset:g.offset + n]
         wv, wf, _ = weld(v, g.mesh.faces, g.mesh.seam_pairs)
-        out.append(DrapedGarment(g.spec.model_id, g.spec.garment_type, wv, wf, g.mesh.uv, g.panel_group))
+        fit = measured_fit(g.flat, get_template(g.spec.garment_type).ROLE, prep.measurements) if g.flat else {}
+        out.append(DrapedGarment(g.spec.model_id, g.spec.garment_type, wv, wf, g.mesh.uv, g.panel_group, fit))
     return DrapeResult(out, gates, key)
 
 

@@ -10,6 +10,10 @@ from cloth_render.configio import ManifestError, load_mapping
 FABRICS_YAML = Path(__file__).resolve().parents[2] / "assets_manifest" / "fabrics.yaml"
 FIELDS = ("gsm", "tension", "compression", "shear", "bending", "damping", "bending_damping",
           "air", "friction", "self_friction")
+# Optional keys and their defaults. thickness_mm: the cloth's thickness in the render (the
+# simulation's cloth is a sheet): garments are given that shell so hems and open edges read
+# as cloth (cloth_render/scene/shell.py).
+OPTIONAL = {"thickness_mm": 0.0}
 
 
 @dataclass(frozen=True)
@@ -25,6 +29,7 @@ class Fabric:
     air: float
     friction: float
     self_friction: float
+    thickness_mm: float = 0.0
     mass_scale: float = 1.0
 
     def to_dict(self) -> dict:
@@ -55,12 +60,12 @@ def load_fabrics(path: Path = FABRICS_YAML) -> dict[str, Fabric]:
     for name, d in raw["fabrics"].items():
         if not isinstance(d, dict):
             raise ManifestError(f"{path}: fabrics.{name} must be a mapping")
-        unknown = set(d) - set(FIELDS)
+        unknown = set(d) - set(FIELDS) - set(OPTIONAL)
         if unknown:
             raise ManifestError(f"{path}: fabrics.{name}: unknown key(s) {sorted(unknown)}")
         vals = {}
-        for k in FIELDS:
-            v = d.get(k)
+        for k in FIELDS + tuple(OPTIONAL):
+            v = d.get(k, OPTIONAL.get(k))
             if not isinstance(v, (int, float)) or isinstance(v, bool) or v < 0:
                 raise ManifestError(f"{path}: fabrics.{name}.{k} must be a number >= 0, got {v!r}")
             vals[k] = float(v)

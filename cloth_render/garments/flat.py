@@ -65,6 +65,10 @@ class Panel:
     edges: tuple[Edge, ...]
     placement: Placement
     group: int = 0  # texture group (0 = main fabric; e.g. 1 = ribbing, pockets, a contrast yoke)
+    # A facing lies on top of the panel it is sewn to (a lapel, a collar folded down): doubled
+    # cloth. It starts one layer gap further out and the drape turns on self-collision so it
+    # stays outside; its seam runs the same way as its partner's edge (reverse=False).
+    facing: bool = False
 
     def outline(self) -> np.ndarray:
         """(N, 2) corner-to-corner outline without the repeated closing point."""
@@ -107,6 +111,10 @@ class GarmentFlat:
             return self.panel(ref[0]).edge(ref[1])
         except (KeyError, GarmentError):
             raise GarmentError(f"garment {self.name!r}: seam {seam!r} names missing edge {ref[0]}.{ref[1]}") from None
+
+    @property
+    def has_facings(self) -> bool:
+        return any(p.facing for p in self.panels)
 
     def with_layer(self, layer: int) -> "GarmentFlat":
         panels = tuple(replace(p, placement=replace(p.placement, layer=layer)) for p in self.panels)
@@ -160,7 +168,7 @@ def curve(points: list[tuple[float, float]], n: int = 12) -> tuple[tuple[float, 
 def mirror_panel(panel: Panel, name: str, placement: Placement) -> Panel:
     """Mirror x -> -x (a left piece from a right one), keeping the outline counter-clockwise."""
     edges = tuple(Edge(e.name, tuple((-x, y) for x, y in reversed(e.points))) for e in reversed(panel.edges))
-    return Panel(name, edges, placement, panel.group)
+    return Panel(name, edges, placement, panel.group, panel.facing)
 
 
 # ------------------------------------------------------------------ validation

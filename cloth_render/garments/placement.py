@@ -176,9 +176,9 @@ def place(mesh: GarmentMesh, flat: GarmentFlat, body: BodyMeasurements, slicer: 
     out = np.zeros((len(mesh.flat_cm), 3))
     for pi, panel in enumerate(flat.panels):
         m = mesh.vertex_panel == pi
-        clear = clearance + layer_gap * panel.placement.layer
+        clear = clearance + layer_gap * (panel.placement.layer + panel.facing)
         out[m] = _place_panel(mesh.flat_cm[m], panel.placement, body, sec, clear)
-    layer = np.array([flat.panels[i].placement.layer for i in mesh.vertex_panel])
+    layer = np.array([flat.panels[i].placement.layer + flat.panels[i].facing for i in mesh.vertex_panel])
     for lv in np.unique(layer):
         m = layer == lv
         out[m] = surface.push_out(out[m], 0.5 * clearance + layer_gap * lv)

@@ -76,8 +76,11 @@ class Worker:
         return out
 
     # ------------------------------------------------------------- renders
-    def render_sample(self, bscene, dscene, drape: DrapeSpec, groups: tuple[int, ...], index: int, timing: Timing):
-        """Render one index; returns encoded members, or None after max_attempts."""
+    def render_sample(self, bscene, dscene, drape: DrapeSpec, groups: tuple[int, ...], index: int, timing: Timing,
+                      fit: list[dict] | None = None):
+        """Render one index; returns encoded members, or None after max_attempts.
+
+        fit: the measured ease and fit class of each garment (garments/fit.py), for the JSON."""
         for attempt in range(self.cfg.run.max_attempts):
             v = draw_variant(self.cfg, self.libs, index, drape, groups, attempt)
             t0 = time.perf_counter()
@@ -105,7 +108,7 @@ class Worker:
                 continue
             spec = SampleSpec(sample_key(self.run.run_id, index), self.run.run_id, drape, v,
                               render_settings(self.cfg))
-            meta = {"spec": spec.to_dict(), "realised": realised, "versions": self.versions,
+            meta = {"spec": spec.to_dict(), "realised": realised, "fit": list(fit or []), "versions": self.versions,
                     "identity": {"max_rel_error_float32": raw.max_rel_error,
                                  "max_rel_error_stored": stored.max_rel_error},
                     "seconds": {"cycles": res.seconds_cycles, "denoise": seconds_denoise}}
@@ -166,14 +169,16 @@ class Worker:
                 continue
             t0 = time.perf_counter()
             avatar = self.avatar
-            dscene = compose.build_scene(body, avatar.faces, avatar.uv[avatar.face_uv], result.garments)
+            dscene = compose.build_scene(body, avatar.faces, avatar.uv[avatar.face_uv], result.garments,
+                                         compose.thickness_of(drape_spec.outfit))
             bscene = BlenderScene(dscene.desc, self.cfg.render, self.passes)
             groups = tuple(int(g.panel_group.max()) + 1 if len(g.panel_group) else 1 for g in result.garments)
             timing.add("build", t0)
             try:
                 for i in indices:
                     faults.maybe("sample", index=i)
-                    members = self.render_sample(bscene, dscene, drape_spec, groups, i, timing)
+                    members = self.render_sample(bscene, dscene, drape_spec, groups, i, timing,
+                                                 [dict(g.fit, model_id=g.model_id) for g in result.garments])
                     t0 = time.perf_counter()
                     if members is None:
                         self.run.reject(i, "render failed the identity check")

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+from collections.abc import Sequence
 from dataclasses import dataclass
 
 import numpy as np
@@ -16,6 +17,7 @@ from cloth_render.scene.desc import (
     SceneDesc,
     Variant,
 )
+from cloth_render.scene.shell import thicken
 from cloth_render.textures import TextureLibrary, uv_transform
 
 BODY = "body"
@@ -45,15 +47,21 @@ def bounding_sphere(points: np.ndarray) -> tuple[np.ndarray, float]:
     return centre, float(np.linalg.norm(points - centre, axis=1).max())
 
 
+def thickness_of(outfit) -> list[float]:
+    """Each garment's rendered cloth thickness (m) from its fabric (fabrics.yaml thickness_mm)."""
+    return [float(g.fabric_params.get("thickness_mm", 0.0)) / 1000.0 for g in outfit.garments]
+
+
 def build_scene(body_vertices: np.ndarray, body_faces: np.ndarray, body_uv: np.ndarray,
-                garments: list) -> DrapedScene:
-    """body_uv: (M, 3, 2) per corner; garments: DrapedGarment objects (docs/CONTRACTS.md)."""
+                garments: list, thickness_m: Sequence[float] = ()) -> DrapedScene:
+    """body_uv: (M, 3, 2) per corner; garments: DrapedGarment objects (docs/CONTRACTS.md);
+    thickness_m: each garment's cloth thickness (scene/shell.py; missing or 0 = a sheet)."""
     meshes = [MeshDesc(BODY, np.asarray(body_vertices, np.float32), np.asarray(body_faces, np.int32),
                        SEG_SKIN, uv=np.asarray(body_uv, np.float32))]
     for i, g in enumerate(garments):
-        meshes.append(MeshDesc(garment_name(i), np.asarray(g.vertices, np.float32), np.asarray(g.faces, np.int32),
-                               SEG_FIRST_GARMENT + i, uv=np.asarray(g.uv, np.float32),
-                               material_index=np.asarray(g.panel_group, np.int32)))
+        t = float(thickness_m[i]) if i < len(thickness_m) else 0.0
+        v, f, uv, mi = thicken(g.vertices, g.faces, g.uv, g.panel_group, t)
+        meshes.append(MeshDesc(garment_name(i), v, f, SEG_FIRST_GARMENT + i, uv=uv, material_index=mi))
     cloth = np.concatenate([m.vertices for m in meshes[1:]]) if garments else meshes[0].vertices
     cg, rg = bounding_sphere(cloth)
     cb, rb = bounding_sphere(meshes[0].vertices)

@@ -11,18 +11,29 @@ from __future__ import annotations
 from types import ModuleType
 
 from cloth_render.garments.templates import (
+    blazer,
+    cardigan,
+    coat,
     dress,
     jacket,
+    jeans,
+    leggings,
+    long_dress,
+    maxi_skirt,
     shirt,
     shorts,
     skirt,
     sweater,
+    tank,
     trousers,
     tshirt,
 )
 
-TEMPLATES: dict[str, ModuleType] = {
-    m.GARMENT_TYPE: m for m in (tshirt, shirt, sweater, jacket, dress, skirt, trousers, shorts)}
+# The first eight in their original order: `garments manifest` draws models type by type from
+# one seeded stream, so appending keeps every earlier model's parameters.
+TEMPLATES: dict[str, ModuleType] = {m.GARMENT_TYPE: m for m in (
+    tshirt, shirt, sweater, jacket, dress, skirt, trousers, shorts,
+    tank, blazer, coat, cardigan, long_dress, maxi_skirt, jeans, leggings)}
 
 
 def get_template(garment_type: str) -> ModuleType:

@@ -165,6 +165,55 @@ def sleeve_panels(m: BodyMeasurements, s: BodiceShape, length_frac: float, ease_
     return [left, right]
 
 
+def _front_place(s: BodiceShape) -> Placement:
+    return Placement("torso", 0.0, 0.0, s.shoulder_y, "shoulder_z", 180.0, s.shoulder_y - 3.0)
+
+
+def lapel_panels(s: BodiceShape, width_cm: float) -> list[Panel]:
+    """Lapels of an open front: facings on the front halves along the V of the neckline.
+
+    A lapel is the front's neck edge (neck point down to the break point at the V's foot)
+    with the cloth turned back over the chest: widest a quarter of the way down, narrowing
+    to the neck point (where the collar meets it) and to a point at the break.
+    """
+    base = np.array(_right_half(s, s.front_neck_depth)[-1].points)   # neck point -> V foot
+    seg = np.diff(base, axis=0)
+    t = np.concatenate([[0.0], np.cumsum(np.linalg.norm(seg, axis=1))])
+    t /= t[-1]
+    d = np.gradient(base, axis=0)
+    d /= np.linalg.norm(d, axis=1, keepdims=True)
+    inward = np.stack([-d[:, 1], d[:, 0]], axis=1)                    # left of travel: the front's side
+    w = width_cm * np.where(t < 0.25, 0.2 + 3.2 * t, (1.0 - t) / 0.75)
+    outer = base + w[:, None] * inward
+    # outline: down the neck edge, back up the lapel's outer edge (from the break point, where
+    # it is 0 wide), across the gorge to the neck point
+    edges = (Edge("base", tuple(map(tuple, base))),
+             Edge("edge", (tuple(base[-1]),) + tuple(map(tuple, outer[::-1][1:]))),
+             Edge("gorge", (tuple(outer[0]), tuple(base[0]))))
+    left = Panel("lapel_l", edges, _front_place(s), facing=True)
+    return [left, mirror_panel(left, "lapel_r", _front_place(s))]
+
+
+def back_collar_panel(s: BodiceShape, height_cm: float, flare_cm: float = 1.5) -> Panel:
+    """The collar's back: a band on the back neckline, folded down over the back (a facing)."""
+    base = np.array(_join(_right_half(s, s.back_neck_depth)[-1],
+                          _mirror_edges(_right_half(s, s.back_neck_depth))[0], "neck").points)
+    (xr, yr), (xl, yl) = base[0], base[-1]
+    bottom = curve([(xl - flare_cm, yl - height_cm), (0.0, s.neck_y - s.back_neck_depth - height_cm),
+                    (xr + flare_cm, yr - height_cm)], 8)
+    edges = (Edge("base", tuple(map(tuple, base))), Edge("end_l", ((xl, yl), bottom[0])),
+             Edge("edge", bottom), Edge("end_r", (bottom[-1], (xr, yr))))
+    return Panel("collar", edges, Placement("torso", 180.0, 0.0, s.shoulder_y, "shoulder_z", 180.0,
+                                            s.shoulder_y - 3.0), facing=True)
+
+
+def facing_seams() -> list[Seam]:
+    """Lapels and collar sewn along the open front's neckline, running the same way (folded over)."""
+    return [Seam("lapel_left", ("front_left", "neck_r"), ("lapel_l", "base"), reverse=False),
+            Seam("lapel_right", ("front_right", "neck_l"), ("lapel_r", "base"), reverse=False),
+            Seam("collar_back", ("back", "neck"), ("collar", "base"), reverse=False)]
+
+
 def top_seams(open_front: bool = False, sleeves: bool = True) -> list[Seam]:
     fl, fr = ("front_left", "front_right") if open_front else ("front", "front")
     seams = [Seam("side_left", (fl, "side_r"), ("back", "side_l")),

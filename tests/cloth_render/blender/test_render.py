@@ -211,3 +211,26 @@ def test_gpu_device_without_a_gpu_is_one_clear_error():
         pytest.skip("this machine has a GPU: the error path cannot be reached")
     with pytest.raises(RenderError, match="render.device: CUDA selected but no CUDA device found"):
         BlenderScene(SceneDesc([plane()]), cfg, DEFAULT_PASSES)
+
+
+def test_cloth_thickness_shows_edge_on_and_keeps_the_identity():
+    from cloth_render.scene.shell import thicken
+
+    # A vertical sheet in the plane y = 0 seen from straight above: edge-on it covers no pixels;
+    # thickened to 0.5 m (exaggerated: pixels are 6.25 cm) its rim is a 2 m x 0.5 m band, 256 px.
+    v = np.array([[-1, 0, -1], [1, 0, -1], [1, 0, 1], [-1, 0, 1]], np.float32)
+    f = np.array([[0, 1, 2], [0, 2, 3]], np.int32)
+    uv = v[f][..., [0, 2]].copy()
+    lighting = LightingSpec(0.5, 0.2, 0.0, (PointLight((0.3, 0.4, 3.0), 200.0, 0.0, 0.0),))
+    mats = {"sheet": (Material("grey", (0.6, 0.4, 0.3)),)}
+    sheet = render([MeshDesc("sheet", v, f, 2, uv=uv, smooth=False)], lighting, top_down(), mats, samples=8)
+    tv, tf, tuv, tmi = thicken(v, f, uv, np.zeros(len(f), np.int32), 0.5)
+    thick = render([MeshDesc("sheet", tv, tf, 2, uv=tuv, material_index=tmi, smooth=False)], lighting,
+                   top_down(), mats, samples=8)
+    assert sheet.passes[Pass.ALPHA].sum() < 20
+    covered = thick.passes[Pass.ALPHA].sum()
+    assert 0.85 * 256 < covered < 1.15 * 256
+    p = thick.passes
+    assert intrinsics.check(p[Pass.IMAGE], p[Pass.ALBEDO], p[Pass.SHADING], p[Pass.ALPHA]).ok
+    lit = p[Pass.ALPHA].reshape(RES, RES) > 0.99
+    assert np.allclose(p[Pass.ALBEDO][lit], (0.6, 0.4, 0.3), atol=1e-3)   # the rim carries the cloth's albedo

@@ -8,10 +8,13 @@ from cloth_render.garments.spec import OutfitSpec
 from cloth_render.garments.templates import TEMPLATES
 
 
-def test_shipped_manifest_has_80_models_of_8_types_within_their_ranges():
+def test_shipped_manifest_has_12_models_of_every_template_within_their_ranges():
     cat = load_catalogue()
-    assert len(cat.models) >= 80
-    assert set(cat.types) >= {"tshirt", "shirt", "sweater", "jacket", "dress", "skirt", "trousers", "shorts"}
+    counts = {t: sum(m.garment_type == t for m in cat.models) for t in TEMPLATES}
+    assert min(counts.values()) >= 12, counts
+    # the wardrobe of the real photos (issue 18): coats, blazers, jeans, long dresses ...
+    assert set(cat.types) >= {"coat", "blazer", "cardigan", "tank", "jeans", "leggings", "maxi_skirt",
+                              "long_dress"}
     for m in cat.models:
         for k, v in m.params.items():
             lo, hi = TEMPLATES[m.garment_type].PARAM_RANGES[k]

@@ -40,7 +40,8 @@ def test_template_builds_sews_meshes_and_starts_outside_the_body(body, gtype, wh
     flat = t.build(f"{gtype}-test", params, m)
     validate(flat)  # every seam pairs edges of matching length
     assert flat.garment_type == gtype and t.ROLE in ("top", "bottom", "dress", "outer")
-    assert all(polygon_area(p.outline()) > 100 for p in flat.panels)
+    # facings (lapels, collar) are narrow bands; every other panel is a real piece of cloth
+    assert all(polygon_area(p.outline()) > (40 if p.facing else 100) for p in flat.panels)
     mesh = triangulate(flat, 2.5)
     assert len(mesh.seam_pairs) > 0 and 300 < len(mesh.flat_cm) < 6000
     x = place(mesh, flat, m, sl, surf)
