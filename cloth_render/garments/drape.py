@@ -272,13 +272,17 @@ def clean_up(prep: PreparedOutfit, wm: WeldMap, final: np.ndarray, body: np.ndar
                    0.5 * s.skin_offset_m, 2.0 * s.self_distance_m, s.cleanup_rounds, stretch_only=True)
 
 
-def _result(prep: PreparedOutfit, final: np.ndarray, gates: GateReport, key: str) -> DrapeResult:
+def _result(prep: PreparedOutfit, final: np.ndarray, gates: GateReport, key: str,
+            skin_offset_m: float) -> DrapeResult:
+    # fit is the design ease: measured against the body the patterns were drafted for (grown
+    # by the collision offset, assemble.build_flat), not the bare skin
+    drafted_for = prep.measurements.inflated(skin_offset_m)
     out = []
     for g in prep.garments:
         n = len(g.start)
         v = final[g.offset:g.offset + n]
         wv, wf, _ = weld(v, g.mesh.faces, g.mesh.seam_pairs)
-        fit = measured_fit(g.flat, get_template(g.spec.garment_type).ROLE, prep.measurements) if g.flat else {}
+        fit = measured_fit(g.flat, get_template(g.spec.garment_type).ROLE, drafted_for) if g.flat else {}
         out.append(DrapedGarment(g.spec.model_id, g.spec.garment_type, wv, wf, g.mesh.uv, g.panel_group, fit))
     return DrapeResult(out, gates, key)
 
@@ -326,7 +330,7 @@ def drape(outfit: OutfitSpec, body_frames: np.ndarray, body_faces: np.ndarray, s
         if gates.passed:
             break
     gates = GateReport(**{**gates.to_dict(), "attempts": attempt + 1, "seconds": time.perf_counter() - t0})
-    result = _result(prep, final, gates, key)
+    result = _result(prep, final, gates, key, s.skin_offset_m)
     if path is not None:
         save_result(path, result)
     return result
