@@ -3,7 +3,6 @@
 from __future__ import annotations
 
 import argparse
-import json
 import sys
 import time
 from pathlib import Path
@@ -118,69 +117,33 @@ def _rate_settings(a):
 
     if a.config:
         cfg = load(a.config)
-        return replace(cfg.drape, cache_dir=Path(a.cache_dir), retries=a.retries), cfg.drape.transition_frames
-    return DrapeSection(resolution_m=a.resolution, cache_dir=Path(a.cache_dir), retries=a.retries), a.frames
+        retries = cfg.drape.retries if a.retries is None else a.retries   # the generator's, unless asked
+        return replace(cfg.drape, cache_dir=Path(a.cache_dir), retries=retries), cfg.drape.transition_frames
+    return DrapeSection(resolution_m=a.resolution, cache_dir=Path(a.cache_dir), retries=a.retries or 0), a.frames
 
 
 def cmd_rates(a) -> int:
     """Gate pass rates per garment type (or per outfit) over random bodies, poses and models.
 
-    Runs Blender. Poses are drawn as the generator draws them (spec.draw_drape): a library
+    Runs Blender (garments/rates.py). Poses are drawn as the generator draws them: a library
     pose repaired or redrawn until the body does not pass through itself (avatars/fit.py).
     """
-    from cloth_render.avatars import (
-        draw_body,
-        get_model,
-        load_body_ranges,
-        load_pose_library,
-    )
-    from cloth_render.avatars.fit import draw_fitting_pose
-    from cloth_render.garments.catalogue import (
-        draw_outfit,
-        garment_spec,
-        load_catalogue,
-    )
-    from cloth_render.garments.drape import drape
-    from cloth_render.garments.spec import OutfitSpec
+    from cloth_render.garments import rates
+    from cloth_render.garments.catalogue import load_catalogue
 
     cat = load_catalogue(a.manifest, a.fabrics)
-    model, ranges, lib = get_model(), load_body_ranges(), load_pose_library()
-    rng = np.random.default_rng(a.seed)
     s, n_frames = _rate_settings(a)
-    if a.outfits:
-        jobs = [(None, k) for k in range(a.outfits)]
-    else:
-        jobs = [(t, k) for t in (a.types or cat.types) for k in range(a.per_type)]
-    report = {}
-    for t, k in tqdm(jobs, desc="drapes"):
-        if t is None:
-            outfit = draw_outfit(rng, cat)
-        else:
-            models = [x for x in cat.models if x.garment_type == t]
-            outfit = OutfitSpec((garment_spec(models[int(rng.integers(len(models)))], 0),))
-        name = "+".join(g.garment_type for g in outfit.garments)
-        body = draw_body(rng, ranges)
-        pose, _ = draw_fitting_pose(rng, body, lib)
-        frames = model.transition(body, pose, n_frames)
-        t0 = time.perf_counter()
-        res = drape(outfit, frames, model.faces, s, seed=k)
-        r = report.setdefault(name, {"n": 0, "passed": 0, "seconds": [], "vertices": [], "failures": []})
-        r["n"] += 1
-        r["passed"] += int(res.gates.passed)
-        r["seconds"].append(round(time.perf_counter() - t0, 1))
-        r["vertices"].append(int(sum(len(g.vertices) for g in res.garments)))
-        if not res.gates.passed:
-            ids = "+".join(g.model_id for g in outfit.garments)
-            r["failures"].append(f"{ids} pose {pose.name}: {res.gates.reason}")
-    total = sum(r["passed"] for r in report.values()), sum(r["n"] for r in report.values())
+    draws = rates.plan(cat, a.types or cat.types, a.per_type, a.outfits, a.seed)
+    rows_log = Path(a.out).with_suffix(".rows.jsonl") if a.out else None
+    if rows_log is not None and rows_log.exists():
+        rows_log.unlink()   # a rerun re-reads finished drapes from the cache
+    report = rates.run(draws, s, n_frames, a.workers, rows_log)
     for t, r in sorted(report.items()):
-        print(f"{t:24s} pass {r['passed']}/{r['n']}  s/drape median {np.median(r['seconds']):.1f}"
-              f"  vertices median {int(np.median(r['vertices']))}")
         for f in r["failures"]:
-            print("    ", f)
-    print(f"all: {total[0]}/{total[1]} passed")
+            print(f"{t}: {f}")
+    print(rates.table(report))
     if a.out:
-        Path(a.out).write_text(json.dumps(report, indent=1))
+        rates.write(report, Path(a.out))
     return 0
 
 
@@ -222,7 +185,10 @@ def main(argv=None) -> int:
     rt.add_argument("--per-type", type=int, default=3)
     rt.add_argument("--frames", type=int, default=20)
     rt.add_argument("--resolution", type=float, default=0.025)
-    rt.add_argument("--retries", type=int, default=0, help="re-simulations with a new seed after a failure")
+    rt.add_argument("--retries", type=int, default=None,
+                    help="re-simulations with a new seed after a failure (default: the --config's drape.retries, "
+                         "else 0)")
+    rt.add_argument("--workers", type=int, default=1, help="drapes in parallel, one process each (one core each)")
     rt.add_argument("--outfits", type=int, default=0,
                     help="drape this many outfits drawn like the generator's (bottom + top, dress, + jacket) "
                          "instead of single garments per type")
@@ -230,7 +196,7 @@ def main(argv=None) -> int:
                                                  "YAML's drape section (e.g. pipelines/smoke.yaml)")
     rt.add_argument("--cache-dir", default=".cache/drapes")
     rt.add_argument("--seed", type=int, default=0)
-    rt.add_argument("--out", default="", help="JSON report path")
+    rt.add_argument("--out", default="", help="JSON report path (a Markdown table is written beside it)")
     rt.set_defaults(fn=cmd_rates)
 
     a = p.parse_args(argv)
