@@ -73,6 +73,21 @@ def contact_sheet(samples: list[shards.Sample], tile: int = 160) -> Image.Image:
     return Image.fromarray(np.concatenate(rows, axis=0))
 
 
+def pairs_sheet(samples: list[shards.Sample], columns: int = 4, tile: int = 256) -> Image.Image:
+    """A grid of (image | shading) pairs, `columns` pairs a row: what the labels look like at a glance."""
+    pairs = []
+    for s in samples:
+        p, a = s.passes, s.passes[Pass.ALPHA]
+        pair = np.concatenate([tone_map(p[Pass.IMAGE], a, normalise=True),
+                               tone_map(p[Pass.SHADING], a, normalise=True)], axis=1)
+        img = Image.fromarray(pair).resize((2 * tile, tile), Image.BILINEAR)
+        pairs.append(np.pad(np.asarray(img), ((0, 4), (0, 4), (0, 0)), constant_values=255))
+    blank = np.full_like(pairs[0], 255)
+    pairs += [blank] * (-len(pairs) % columns)
+    rows = [np.concatenate(pairs[i:i + columns], axis=1) for i in range(0, len(pairs), columns)]
+    return Image.fromarray(np.concatenate(rows, axis=0))
+
+
 def pick(root: Path, count: int, seed: int = 0) -> list[shards.Sample]:
     index = shards.load_index(root)
     keys = [(name, k) for name, e in sorted(index["shards"].items()) for k in e["keys"]]
@@ -223,6 +238,8 @@ def main(argv=None, load_textures: Callable | None = None) -> int:
     ap.add_argument("--out", type=Path, default=None, help="where PNGs go (default: DIR/preview)")
     ap.add_argument("--count", type=int, default=12, help="samples on the contact sheet")
     ap.add_argument("--seed", type=int, default=0, help="which samples are picked")
+    ap.add_argument("--pairs", action="store_true",
+                    help="also write pairs_sheet.png: the same samples as (image | shading) pairs, 4 a row")
     args = ap.parse_args(argv)
     out = args.out or args.dir / "preview"
     try:
@@ -240,6 +257,8 @@ def main(argv=None, load_textures: Callable | None = None) -> int:
     samples = pick(args.dir, args.count, args.seed)
     if samples:
         contact_sheet(samples).save(out / "contact_sheet.png")
+        if args.pairs:
+            pairs_sheet(samples).save(out / "pairs_sheet.png")
     card = dataset_card(args.dir, out, load_textures)
     print(f"wrote {out / 'contact_sheet.png'} ({len(samples)} samples) and {card}")
     if view.note():

@@ -33,7 +33,10 @@ def meta(key: str, i: int) -> dict:
                                "outfit": {"garments": [{"garment_type": "tshirt"}]}, "seed": i},
                      "variant": {"textures": [[{"texture_id": f"solid-{i:03d}"}]],
                                  "lighting": {"points": [0] * (10 + i % 5)}, "camera": {}, "render_seed": i}},
-            "realised": {}, "versions": {"bpy": "5.0.1"}}
+            "realised": {}, "versions": {"bpy": "5.0.1"},
+            # the measured fit of the one garment (cloth_render/garments/fit.py); every other sample fitted
+            "fit": [{"model_id": "tshirt-000", "at": "chest", "ease_cm": 6.0 if i % 2 == 0 else 12.0,
+                     "class": "fitted" if i % 2 == 0 else "regular"}]}
 
 
 def make_dataset(root: Path, n_shards: int = 2, per_shard: int = 3, seed: int = 0) -> list[str]:

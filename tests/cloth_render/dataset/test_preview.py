@@ -18,9 +18,11 @@ def test_tone_map_is_srgb_and_composites_background():
 
 def test_sheet_and_card_from_data(tmp_path):
     make_dataset(tmp_path / "d", n_shards=2, per_shard=3)
-    assert preview.main([str(tmp_path / "d"), "--count", "4"], load_textures=load_library) == 0
+    assert preview.main([str(tmp_path / "d"), "--count", "4", "--pairs"], load_textures=load_library) == 0
     sheet = Image.open(tmp_path / "d/preview/contact_sheet.png")
     assert sheet.height == 4 * 162 and sheet.width == 4 * 160
+    pairs = Image.open(tmp_path / "d/preview/pairs_sheet.png")   # 4 (image | shading) pairs in one row
+    assert pairs.size == (4 * (2 * 256 + 4), 256 + 4)
     card = (tmp_path / "d/README.md").read_text()
     assert "samples: **6** in 2 shards" in card and "32²" in card
     assert "Monk Skin Tone" in card and "CC-BY 4.0" in card and "cloth simulation beside it" in card
@@ -30,6 +32,9 @@ def test_sheet_and_card_from_data(tmp_path):
     stats = preview.collect_stats(tmp_path / "d")
     assert stats["garment_type"] == {"tshirt": 6} and sum(stats["lights"].values()) == 6
     assert len(stats["pose"]) == 3
+    assert stats["fit"] == {"fitted (chest)": 3, "regular (chest)": 3}
+    assert "fit (measured ease" in card and "fitted (chest) 3" in card
+    assert "preview/fit_classes.png" in card
 
 
 def test_card_says_what_the_image_is_in_each_denoise_mode(tmp_path):
