@@ -25,6 +25,27 @@ def better_source(summary) -> str:
     return min(sources(summary), key=lambda src: np.mean([s["logS_rms"] for s in _rows(summary, "denoised", src)]))
 
 
+def reference_floor(plain) -> float:
+    """The label noise every setting shares: the reference's own noise (and any bias).
+
+    Plain Monte Carlo noise falls as 1/spp in variance, so rms² = a / spp + b over the plain
+    settings; b is what the reference itself adds to every row's rms (a 1024-spp reference
+    has about half of plain 512's variance). Least squares on relative errors (the low-spp
+    rows would otherwise decide b, which only the high-spp rows can show), b >= 0."""
+    spp = np.array([r["spp"] for r in plain], float)
+    rms2 = np.array([r["logS_rms"] for r in plain], float) ** 2
+    if len(spp) < 2:
+        return 0.0
+    design = np.stack([1.0 / spp, np.ones_like(spp)], 1) / rms2[:, None]
+    (a, b), *_ = np.linalg.lstsq(design, np.ones_like(spp), rcond=None)
+    return float(max(b, 0.0))
+
+
+def _own(rms: float, floor: float) -> float:
+    """A row's label noise with the reference's share removed (>= 0)."""
+    return float(np.sqrt(max(rms ** 2 - floor, 0.0)))
+
+
 def goals(summary) -> dict:
     """Speed-up at equal shading PSNR, and label noise at equal time, plain vs the better variant."""
     plain = _rows(summary, "plain")
@@ -53,6 +74,22 @@ def goals(summary) -> dict:
             equal_time.append({"denoised_spp": d["spp"], "plain_spp": p["spp"], "denoised_s": d["seconds"],
                                "plain_s": p["seconds"], "noise_ratio": p["logS_rms"] / d["logS_rms"]})
     out["equal_time"] = equal_time
+    # The same at exactly the denoised setting's time: plain's label noise interpolated in
+    # log-log between its settings (noise ~ time^-1/2), and both with the reference's own
+    # noise removed (reference_floor): the ratio the labels themselves have.
+    floor = reference_floor(plain)
+    out["reference_floor_rms"] = float(np.sqrt(floor))
+    lt = np.log([p["seconds"] for p in plain])
+    lr = np.log([p["logS_rms"] for p in plain])
+    for e, d in zip(equal_time, [d for d in den if any(p["seconds"] >= d["seconds"] for p in plain)]):
+        t = np.log(d["seconds"])
+        if t < lt[0]:
+            continue
+        p_rms = float(np.exp(np.interp(t, lt, lr)))
+        e["plain_rms_at_equal_time"] = p_rms
+        e["noise_ratio_interpolated"] = p_rms / d["logS_rms"]
+        own = _own(d["logS_rms"], floor)
+        e["noise_ratio_own"] = _own(p_rms, floor) / own if own > 0 else float("inf")
     return out
 
 
@@ -89,8 +126,16 @@ def table_md(summary, g, meta) -> str:
         lines.append(f"Equal quality: no denoised setting reaches plain {g['plain_top_spp']} spp's shading PSNR "
                      f"({g['plain_top_psnr_S']:.2f} dB; best denoised {g['best_denoised_psnr_S']:.2f} dB).")
     for e in g["equal_time"]:
+        extra = ""
+        if "noise_ratio_interpolated" in e:
+            extra = (f"; against plain interpolated to the same time {e['noise_ratio_interpolated']:.1f}×, "
+                     f"without the reference's own noise {e['noise_ratio_own']:.1f}×")
         lines.append(f"Equal time: denoised {e['denoised_spp']} spp ({e['denoised_s']:.2f} s) vs plain "
-                     f"{e['plain_spp']} spp ({e['plain_s']:.2f} s): label noise **{e['noise_ratio']:.1f}×** lower.")
+                     f"{e['plain_spp']} spp ({e['plain_s']:.2f} s): label noise **{e['noise_ratio']:.1f}×** lower"
+                     f"{extra}.")
+    if "reference_floor_rms" in g:
+        lines += ["", f"The reference's own noise (fit rms² = a/spp + b over the plain settings): rms "
+                      f"{g['reference_floor_rms']:.3f} in log S, inside every row's label noise."]
     return "\n".join(lines) + "\n"
 
 

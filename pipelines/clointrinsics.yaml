@@ -10,14 +10,17 @@ run:
   renders_per_drape: 16
 render:
   resolution: 1024
-  samples: 512
+  # 64 spp + denoised shading (cloth_render/dataset/denoise.py): in benchmarks/render_quality.py
+  # (docs/render_quality/, 8 of these scenes at 512², 1024-spp reference) its shading PSNR is
+  # above plain 512 spp at 7.7x the images/hour, its label noise 3x below plain at equal time.
+  # The stored image is albedo x denoised shading (exact by construction). Plain: denoise: none,
+  # samples: 512.
+  samples: 64
   max_bounces: 6
   diffuse_bounces: 6
   precision: half
   compression: zip
-  # none until the full benchmarks/render_quality.py run (8 scenes, 512², 1024-spp reference) is
-  # in: the reduced run (README "Throughput", 128², 2 scenes) reached neither goal in full.
-  denoise: none
+  denoise: shading
 lighting:
   n_point_lights: [10, 20]
   point_power_w: [20, 300]

@@ -32,8 +32,12 @@ from cloth_render.dataset.passes import Pass
 SOURCE_SHADING = "shading"
 SOURCE_IMAGE = "image"
 SOURCES = (SOURCE_SHADING, SOURCE_IMAGE)
-# The source render.denoise: shading uses (benchmarks/render_quality.py picked it).
+# What render.denoise: shading uses, picked by benchmarks/render_quality.py (docs/render_quality/:
+# 8 paper-config scenes at 512², 1024-spp reference): the light denoised on its own, with the
+# albedo/normal guides taken as clean (Cycles' antialiased aux passes are; prefiltering them
+# cost 0.6 dB of shading PSNR at every sample count).
 DEFAULT_SOURCE = SOURCE_SHADING
+DEFAULT_CLEAN_AUX = True
 
 
 @dataclass(frozen=True)
@@ -48,15 +52,14 @@ def _oidn(color: np.ndarray, albedo: np.ndarray, normal: np.ndarray, clean_aux: 
     c = np.ascontiguousarray(np.maximum(color, 0.0), np.float32)   # HDR input must be >= 0
     a = np.ascontiguousarray(np.clip(albedo, 0.0, 1.0), np.float32)
     n = np.ascontiguousarray(np.clip(normal, -1.0, 1.0), np.float32)
-    # hdr: shading is unbounded radiance. By default the aux images are prefiltered (clean_aux
-    # False) because at 4-16 spp antialiased albedo/normal edges still carry sampling noise;
-    # clean_aux=True trusts them as they are (benchmarks/render_quality.py compares both).
+    # hdr: shading is unbounded radiance. clean_aux=True trusts the albedo/normal guides as they
+    # are; False lets OIDN prefilter them first (benchmarks/render_quality.py compares both).
     return np.asarray(pyoidn.denoise(c, a, n, hdr=True, clean_aux=clean_aux), np.float32)
 
 
 def denoised_shading(image: np.ndarray, albedo: np.ndarray, shading: np.ndarray,
                      normal: np.ndarray, alpha: np.ndarray, source: str = DEFAULT_SOURCE,
-                     clean_aux: bool = False) -> np.ndarray:
+                     clean_aux: bool = DEFAULT_CLEAN_AUX) -> np.ndarray:
     """The denoised shading (HxWx3 float32, >= 0, finite) from one render's noisy passes."""
     if source not in SOURCES:
         raise ValueError(f"denoise source must be one of {SOURCES}, got {source!r}")

@@ -16,6 +16,8 @@ def test_bundled_configs_load():
     paper = config.load()
     assert paper.run.n == 5000 and paper.render.resolution == 1024
     assert paper.lighting.n_point_lights == (10, 20)
+    # the main job renders 64 spp and denoises the light (benchmarks/render_quality.py's winner)
+    assert paper.render.denoise == "shading" and paper.render.samples == 64
 
 
 @pytest.mark.parametrize("text, key, what", [
