@@ -26,19 +26,16 @@ def better_source(summary) -> str:
 
 
 def reference_floor(plain) -> float:
-    """The label noise every setting shares: the reference's own noise (and any bias).
+    """The label noise every setting shares: the reference's own noise (and any bias), as a variance.
 
-    Plain Monte Carlo noise falls as 1/spp in variance, so rms² = a / spp + b over the plain
-    settings; b is what the reference itself adds to every row's rms (a 1024-spp reference
-    has about half of plain 512's variance). Least squares on relative errors (the low-spp
-    rows would otherwise decide b, which only the high-spp rows can show), b >= 0."""
-    spp = np.array([r["spp"] for r in plain], float)
-    rms2 = np.array([r["logS_rms"] for r in plain], float) ** 2
-    if len(spp) < 2:
+    At high sample counts Monte Carlo noise falls as 1/spp in variance, so the two highest
+    plain settings give rms² = a / spp + b and b is what the reference adds to every row
+    (a 1024-spp reference has about half of plain 512's variance). Lower settings are left
+    out: log S of a very noisy render has heavier tails than 1/spp. b >= 0."""
+    if len(plain) < 2:
         return 0.0
-    design = np.stack([1.0 / spp, np.ones_like(spp)], 1) / rms2[:, None]
-    (a, b), *_ = np.linalg.lstsq(design, np.ones_like(spp), rcond=None)
-    return float(max(b, 0.0))
+    (s0, r0), (s1, r1) = [(float(r["spp"]), float(r["logS_rms"])) for r in plain[-2:]]
+    return max((r1 ** 2 * s1 - r0 ** 2 * s0) / (s1 - s0), 0.0)
 
 
 def _own(rms: float, floor: float) -> float:
@@ -134,7 +131,7 @@ def table_md(summary, g, meta) -> str:
                      f"{e['plain_spp']} spp ({e['plain_s']:.2f} s): label noise **{e['noise_ratio']:.1f}×** lower"
                      f"{extra}.")
     if "reference_floor_rms" in g:
-        lines += ["", f"The reference's own noise (fit rms² = a/spp + b over the plain settings): rms "
+        lines += ["", f"The reference's own noise (rms² = a/spp + b through plain's two highest settings): rms "
                       f"{g['reference_floor_rms']:.3f} in log S, inside every row's label noise."]
     return "\n".join(lines) + "\n"
 
