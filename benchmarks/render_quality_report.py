@@ -62,31 +62,30 @@ def goals(summary) -> dict:
         out.update(equal_quality_spp=None, speedup_at_equal_quality=None,
                    best_denoised_psnr_S=max(d["psnr_S"] for d in den))
     # Equal time: each denoised setting against the plain setting whose time is nearest at or
-    # above it (plain gets at least as much time: the comparison favours plain).
-    equal_time = []
-    for d in den:
-        slower = [p for p in plain if p["seconds"] >= d["seconds"]]
-        if slower:
-            p = min(slower, key=lambda p: p["seconds"])
-            equal_time.append({"denoised_spp": d["spp"], "plain_spp": p["spp"], "denoised_s": d["seconds"],
-                               "plain_s": p["seconds"], "noise_ratio": p["logS_rms"] / d["logS_rms"]})
-    out["equal_time"] = equal_time
-    # The same at exactly the denoised setting's time: plain's label noise interpolated in
-    # log-log between its settings (noise ~ time^-1/2), and both with the reference's own
-    # noise removed (reference_floor): the ratio the labels themselves have.
+    # above it (plain gets at least as much time: the comparison favours plain); then at exactly
+    # the denoised setting's time, plain's label noise interpolated in log-log between its
+    # settings (noise ~ time^-1/2), also with the reference's own noise removed from both
+    # (reference_floor): the ratio the labels themselves have.
     floor = reference_floor(plain)
     out["reference_floor_rms"] = float(np.sqrt(floor))
     lt = np.log([p["seconds"] for p in plain])
     lr = np.log([p["logS_rms"] for p in plain])
-    for e, d in zip(equal_time, [d for d in den if any(p["seconds"] >= d["seconds"] for p in plain)]):
-        t = np.log(d["seconds"])
-        if t < lt[0]:
+    equal_time = []
+    for d in den:
+        slower = [p for p in plain if p["seconds"] >= d["seconds"]]
+        if not slower:
             continue
-        p_rms = float(np.exp(np.interp(t, lt, lr)))
-        e["plain_rms_at_equal_time"] = p_rms
-        e["noise_ratio_interpolated"] = p_rms / d["logS_rms"]
-        own = _own(d["logS_rms"], floor)
-        e["noise_ratio_own"] = _own(p_rms, floor) / own if own > 0 else float("inf")
+        p = min(slower, key=lambda p: p["seconds"])
+        e = {"denoised_spp": d["spp"], "plain_spp": p["spp"], "denoised_s": d["seconds"],
+             "plain_s": p["seconds"], "noise_ratio": p["logS_rms"] / d["logS_rms"]}
+        t = np.log(d["seconds"])
+        if t >= lt[0]:
+            p_rms = float(np.exp(np.interp(t, lt, lr)))
+            own = _own(d["logS_rms"], floor)
+            e.update(plain_rms_at_equal_time=p_rms, noise_ratio_interpolated=p_rms / d["logS_rms"],
+                     noise_ratio_own=_own(p_rms, floor) / own if own > 0 else float("inf"))
+        equal_time.append(e)
+    out["equal_time"] = equal_time
     return out
 
 

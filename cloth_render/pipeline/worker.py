@@ -173,12 +173,12 @@ class Worker:
                                          compose.thickness_of(drape_spec.outfit))
             bscene = BlenderScene(dscene.desc, self.cfg.render, self.passes)
             groups = tuple(int(g.panel_group.max()) + 1 if len(g.panel_group) else 1 for g in result.garments)
+            fit = [dict(g.fit, model_id=g.model_id) for g in result.garments]
             timing.add("build", t0)
             try:
                 for i in indices:
                     faults.maybe("sample", index=i)
-                    members = self.render_sample(bscene, dscene, drape_spec, groups, i, timing,
-                                                 [dict(g.fit, model_id=g.model_id) for g in result.garments])
+                    members = self.render_sample(bscene, dscene, drape_spec, groups, i, timing, fit)
                     t0 = time.perf_counter()
                     if members is None:
                         self.run.reject(i, "render failed the identity check")
