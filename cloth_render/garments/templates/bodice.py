@@ -110,12 +110,14 @@ def _join(a: Edge, b: Edge, name: str) -> Edge:
     return Edge(name, a.points + b.points[1:])
 
 
-def bodice_panels(s: BodiceShape, placement_level: str = "shoulder_z", open_front: bool = False,
-                  layer_y_fold: float = 3.0) -> list[Panel]:
-    """front (or front_left + front_right when open) and back, placed round the torso."""
-    def place(phi: float, span: float = 180.0) -> Placement:
-        return Placement("torso", phi, 0.0, s.shoulder_y, placement_level, span, s.shoulder_y - layer_y_fold)
+def torso_place(s: BodiceShape, phi: float) -> Placement:
+    """Half the torso from angle phi (0 front, 180 back), shoulder rows at the shoulders; rows
+    above 3 cm under the shoulder point fold over it, so shoulder seams start nearly closed."""
+    return Placement("torso", phi, 0.0, s.shoulder_y, "shoulder_z", 180.0, s.shoulder_y - 3.0)
 
+
+def bodice_panels(s: BodiceShape, open_front: bool = False) -> list[Panel]:
+    """front (or front_left + front_right when open) and back, placed round the torso."""
     panels = []
     for name, depth, phi in (("front", s.front_neck_depth, 0.0), ("back", s.back_neck_depth, 180.0)):
         right = _right_half(s, depth)
@@ -123,11 +125,13 @@ def bodice_panels(s: BodiceShape, placement_level: str = "shoulder_z", open_fron
         if name == "front" and open_front:
             # two halves with free centre-front edges (an open jacket); +x is the wearer's left
             top = right[-1].points[-1]
-            panels.append(Panel("front_left", tuple(right + [Edge("centre_r", (top, (0.0, 0.0)))]), place(0.0)))
-            panels.append(Panel("front_right", tuple([Edge("centre_l", ((0.0, 0.0), top))] + left), place(0.0)))
+            panels.append(Panel("front_left", tuple(right + [Edge("centre_r", (top, (0.0, 0.0)))]),
+                                torso_place(s, 0.0)))
+            panels.append(Panel("front_right", tuple([Edge("centre_l", ((0.0, 0.0), top))] + left),
+                                torso_place(s, 0.0)))
             continue
         edges = [_join(left[-1], right[0], "hem")] + right[1:-1] + [_join(right[-1], left[0], "neck")] + left[1:-1]
-        panels.append(Panel(name, tuple(edges), place(phi)))
+        panels.append(Panel(name, tuple(edges), torso_place(s, phi)))
     return panels
 
 
@@ -165,10 +169,6 @@ def sleeve_panels(m: BodyMeasurements, s: BodiceShape, length_frac: float, ease_
     return [left, right]
 
 
-def _front_place(s: BodiceShape) -> Placement:
-    return Placement("torso", 0.0, 0.0, s.shoulder_y, "shoulder_z", 180.0, s.shoulder_y - 3.0)
-
-
 def lapel_panels(s: BodiceShape, width_cm: float) -> list[Panel]:
     """Lapels of an open front: facings on the front halves along the V of the neckline.
 
@@ -190,8 +190,8 @@ def lapel_panels(s: BodiceShape, width_cm: float) -> list[Panel]:
     edges = (Edge("base", tuple(map(tuple, base))),
              Edge("edge", (tuple(base[-1]),) + tuple(map(tuple, outer[::-1][1:]))),
              Edge("gorge", (tuple(outer[0]), tuple(base[0]))))
-    left = Panel("lapel_l", edges, _front_place(s), facing=True)
-    return [left, mirror_panel(left, "lapel_r", _front_place(s))]
+    left = Panel("lapel_l", edges, torso_place(s, 0.0), facing=True)
+    return [left, mirror_panel(left, "lapel_r", torso_place(s, 0.0))]
 
 
 def back_collar_panel(s: BodiceShape, height_cm: float, flare_cm: float = 1.5) -> Panel:
@@ -203,8 +203,7 @@ def back_collar_panel(s: BodiceShape, height_cm: float, flare_cm: float = 1.5) -
                     (xr + flare_cm, yr - height_cm)], 8)
     edges = (Edge("base", tuple(map(tuple, base))), Edge("end_l", ((xl, yl), bottom[0])),
              Edge("edge", bottom), Edge("end_r", (bottom[-1], (xr, yr))))
-    return Panel("collar", edges, Placement("torso", 180.0, 0.0, s.shoulder_y, "shoulder_z", 180.0,
-                                            s.shoulder_y - 3.0), facing=True)
+    return Panel("collar", edges, torso_place(s, 180.0), facing=True)
 
 
 def facing_seams() -> list[Seam]:
