@@ -39,7 +39,7 @@ import numpy as np
 from cloth_render.config import DrapeSection
 from cloth_render.configio import to_dict
 from cloth_render.garments.assemble import PreparedOutfit, prepare_outfit
-from cloth_render.garments.body import BodySurface, vertex_normals
+from cloth_render.garments.body import BodySurface
 from cloth_render.garments.fabrics import Fabric, load_fabrics
 from cloth_render.garments.fit import measured_fit
 from cloth_render.garments.gates import GateReport, GateThresholds, measure, weld
@@ -52,6 +52,7 @@ from cloth_render.garments.welding import (
     relax_rest,
     weld_map,
 )
+from cloth_render.scene.normals import vertex_normals
 
 DRAPE_VERSION = 3  # bump when the simulation recipe changes what a key produces
 

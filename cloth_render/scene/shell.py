@@ -13,7 +13,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from cloth_render.garments.body import vertex_normals
+from cloth_render.scene.normals import vertex_normals
 
 
 def boundary_edges(faces: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
@@ -41,7 +41,6 @@ def thicken(vertices: np.ndarray, faces: np.ndarray, uv: np.ndarray, material_in
     off = 0.5 * thickness_m * vertex_normals(v, f)
     outer, inner = v + off, v - off
     edges, corner = boundary_edges(f)
-    a, b = edges[:, 0], edges[:, 1]
     # rim vertices: an outer and an inner copy of every vertex on an open edge
     rim_ids, rim_of = np.unique(edges.ravel(), return_inverse=True)
     rim_of = rim_of.reshape(-1, 2)
