@@ -10,6 +10,8 @@ so an interrupted run resumes: finished draws are cache hits.
 from __future__ import annotations
 
 import json
+import os
+import sys
 import time
 from concurrent.futures import ProcessPoolExecutor, as_completed
 from dataclasses import dataclass
@@ -68,6 +70,13 @@ def drape_one(d: Draw, s: DrapeSection, n_frames: int) -> dict:
             f"{'+'.join(g.model_id for g in d.outfit.garments)} pose {d.pose.name}: {res.gates.reason}"}
 
 
+def _without_blender_script_paths() -> None:
+    """Worker initializer. A parent that has imported bpy has Blender's script folders on
+    sys.path (bpy/<version>/scripts/modules, ...); a spawned child inherits that sys.path and
+    would then import Blender's inner `bpy` module instead of the package (no `_bpy`)."""
+    sys.path[:] = [p for p in sys.path if not (f"{os.sep}bpy{os.sep}" in p and f"{os.sep}scripts" in p)]
+
+
 def run(draws: list[Draw], s: DrapeSection, n_frames: int, workers: int = 1, rows_log: Path | None = None) -> dict:
     """Drape every draw; `rows_log` gets one JSON line per finished drape (a partial report)."""
     rows = []
@@ -83,7 +92,8 @@ def run(draws: list[Draw], s: DrapeSection, n_frames: int, workers: int = 1, row
             done(drape_one(d, s, n_frames))
     else:
         # spawn: a worker must not inherit a parent that has Blender or OpenMP state
-        with ProcessPoolExecutor(workers, mp_context=get_context("spawn")) as pool:
+        with ProcessPoolExecutor(workers, mp_context=get_context("spawn"),
+                                 initializer=_without_blender_script_paths) as pool:
             futs = [pool.submit(drape_one, d, s, n_frames) for d in draws]
             for f in tqdm(as_completed(futs), total=len(futs), desc="drapes"):
                 done(f.result())
