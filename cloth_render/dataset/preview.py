@@ -115,8 +115,9 @@ def collect_stats(root: Path) -> dict:
             for garment in spec["variant"]["textures"]:
                 for c in garment:
                     st["texture"][c["texture_id"]] += 1
-            for f in meta.get("fit", []):     # older runs: no measured fit
-                st["fit"][f"{f['class']} ({f['at']})"] += 1
+            for f in meta.get("fit", []):     # older runs: no measured fit; external meshes: none
+                if "class" in f:
+                    st["fit"][f"{f['class']} ({f['at']})"] += 1
             st["pose"][spec["drape"]["pose"]["name"]] += 1
             st["lights"][len(spec["variant"]["lighting"]["points"])] += 1
             st["resolution"][spec["render"].get("resolution")] += 1
