@@ -131,6 +131,21 @@ class TextureSection:
 
 
 @dataclass(frozen=True)
+class StitchingSection:
+    """Thread along seams and hems in the albedo (scene/stitching.py, sample/stitching.py)."""
+    # Fraction of garments whose thread shows; 0 (the default of a config that says nothing)
+    # renders seams in the shading only, as before stitching existed.
+    probability: float = bounded(0.0, 0.0, 1.0)
+    # Of those, the fraction sewn in a contrasting colour (else tone-on-tone: the cloth x tone).
+    contrast_fraction: float = bounded(0.25, 0.0, 1.0)
+    tone: tuple[float, float] = range_field((0.5, 0.85), 0.0, 1.0)
+    width_mm: tuple[float, float] = range_field((0.8, 1.5), 0.1, 10.0)
+    # topstitching beside a seam, and the hem stitch in from an open edge (hems, cuffs, fronts)
+    seam_offset_mm: tuple[float, float] = range_field((2.0, 7.0), 0.0, 50.0)
+    hem_offset_mm: tuple[float, float] = range_field((8.0, 25.0), 0.0, 100.0)
+
+
+@dataclass(frozen=True)
 class DrapeSection:
     """Cloth simulation and its gates: the one definition (cloth_render/garments/drape.py reads it)."""
 
@@ -176,6 +191,7 @@ class RunConfig:
     avatar: AvatarSection = field(default_factory=AvatarSection)
     garments: GarmentSection = field(default_factory=GarmentSection)
     textures: TextureSection = field(default_factory=TextureSection)
+    stitching: StitchingSection = field(default_factory=StitchingSection)
     drape: DrapeSection = field(default_factory=DrapeSection)
 
     def to_dict(self) -> dict:

@@ -31,6 +31,10 @@ camera:
   focal_mm: [35, 85]
 textures:
   single_colour_fraction: 0.2
+stitching:
+  # visible thread beside seams and along hems on 80 % of garments, a quarter of them in a
+  # contrasting colour (cloth_render/scene/stitching.py; docs/garments.md "Stitching")
+  probability: 0.8
 drape:
   settle_frames: 40
   transition_frames: 30

@@ -11,6 +11,8 @@ render:
   diffuse_bounces: 3
 lighting:
   n_point_lights: [10, 20]
+stitching:
+  probability: 0.8
 drape:
   settle_frames: 15
   transition_frames: 10

@@ -10,7 +10,7 @@ from pathlib import Path
 
 import bpy
 
-from cloth_render.scene.desc import Material
+from cloth_render.scene.desc import STITCH_ATTRIBUTES, Material, Stitch
 
 _IMAGE_CACHE: dict[tuple[str, str], bpy.types.Image] = {}
 
@@ -26,7 +26,8 @@ def _clear(nt: bpy.types.NodeTree) -> None:
 
 
 def new_material(name: str) -> bpy.types.Material:
-    """Diffuse BSDF fed by an image sampled at affinely mapped UVs, or a flat colour."""
+    """Diffuse BSDF fed by an image sampled at affinely mapped UVs, or a flat colour, with
+    thread drawn over it along seams and hems (off unless the Material has a Stitch)."""
     mat = bpy.data.materials.new(name)
     nt = mat.node_tree
     _clear(nt)
@@ -54,8 +55,60 @@ def new_material(name: str) -> bpy.types.Material:
     tex.interpolation = "Linear"
     tex.extension = "REPEAT"
     nt.links.new(combine.outputs["Vector"], tex.inputs["Vector"])
+    flat = nt.nodes.new("ShaderNodeRGB")
+    flat.name = "flat"
+    base = nt.nodes.new("NodeReroute")   # the fabric colour: texture or flat, chosen in apply()
+    base.name = "base"
+    _stitch_nodes(nt, base)
     nt.links.new(bsdf.outputs["BSDF"], out.inputs["Surface"])
     return mat
+
+
+def _math(nt, op: str, name: str | None = None, value: float | None = None):
+    node = nt.nodes.new("ShaderNodeMath")
+    node.operation = op
+    if name:
+        node.name = name
+    if value is not None:
+        node.inputs[1].default_value = value
+    return node
+
+
+def _stitch_nodes(nt: bpy.types.NodeTree, base) -> None:
+    """colour = mix(base, thread, on * [|seam_distance - seam offset| < w/2 or the same for hems]),
+    thread = mix(base * tone, contrast colour, contrast); distances interpolate per corner."""
+    masks = []
+    for attr_name, key in zip(STITCH_ATTRIBUTES, ("seam", "hem")):
+        attr = nt.nodes.new("ShaderNodeAttribute")
+        attr.attribute_type = "GEOMETRY"
+        attr.attribute_name = attr_name
+        sub = _math(nt, "SUBTRACT", f"{key}_offset")
+        absolute = _math(nt, "ABSOLUTE")
+        near = _math(nt, "LESS_THAN", f"{key}_halfwidth")
+        nt.links.new(attr.outputs["Fac"], sub.inputs[0])
+        nt.links.new(sub.outputs[0], absolute.inputs[0])
+        nt.links.new(absolute.outputs[0], near.inputs[0])
+        masks.append(near)
+    either = _math(nt, "MAXIMUM")
+    nt.links.new(masks[0].outputs[0], either.inputs[0])
+    nt.links.new(masks[1].outputs[0], either.inputs[1])
+    on = _math(nt, "MULTIPLY", "stitch_on", 0.0)
+    nt.links.new(either.outputs[0], on.inputs[0])
+    toned = nt.nodes.new("ShaderNodeVectorMath")
+    toned.operation = "SCALE"
+    toned.name = "tone"
+    nt.links.new(base.outputs[0], toned.inputs[0])
+    thread = nt.nodes.new("ShaderNodeMix")
+    thread.data_type = "RGBA"
+    thread.name = "thread"
+    nt.links.new(toned.outputs["Vector"], _socket(thread.inputs, "A", "RGBA"))
+    cloth = nt.nodes.new("ShaderNodeMix")
+    cloth.data_type = "RGBA"
+    cloth.name = "cloth"
+    nt.links.new(on.outputs[0], _socket(cloth.inputs, "Factor", "VALUE"))
+    nt.links.new(base.outputs[0], _socket(cloth.inputs, "A", "RGBA"))
+    nt.links.new(_socket(thread.outputs, "Result", "RGBA"), _socket(cloth.inputs, "B", "RGBA"))
+    nt.links.new(_socket(cloth.outputs, "Result", "RGBA"), nt.nodes["bsdf"].inputs["Color"])
 
 
 def _image(path: str, colour_space: str) -> bpy.types.Image:
@@ -73,20 +126,36 @@ def _image(path: str, colour_space: str) -> bpy.types.Image:
 
 def apply(mat: bpy.types.Material, m: Material) -> None:
     nt = mat.node_tree
-    bsdf, tex = nt.nodes["bsdf"], nt.nodes["texture"]
+    bsdf, tex, base = nt.nodes["bsdf"], nt.nodes["texture"], nt.nodes["base"]
     bsdf.inputs["Roughness"].default_value = m.roughness
     for link in list(nt.links):
-        if link.to_node == bsdf and link.to_socket.name == "Color":
+        if link.to_node == base:
             nt.links.remove(link)
     if m.texture is None:
-        bsdf.inputs["Color"].default_value = (*m.albedo, 1.0)
+        nt.nodes["flat"].outputs[0].default_value = (*m.albedo, 1.0)
+        nt.links.new(nt.nodes["flat"].outputs[0], base.inputs[0])
+    else:
+        tex.image = _image(m.texture, m.colour_space)
+        for i in range(2):
+            row = m.uv_transform[i]
+            nt.nodes[f"row{i}"].inputs[1].default_value = (row[0], row[1], 0.0)
+            nt.nodes[f"offset{i}"].inputs[1].default_value = row[2]
+        nt.links.new(tex.outputs["Color"], base.inputs[0])
+    _apply_stitch(nt, m.stitch)
+
+
+def _apply_stitch(nt: bpy.types.NodeTree, st: Stitch | None) -> None:
+    nt.nodes["stitch_on"].inputs[1].default_value = 0.0 if st is None else 1.0
+    if st is None:
         return
-    tex.image = _image(m.texture, m.colour_space)
-    for i in range(2):
-        row = m.uv_transform[i]
-        nt.nodes[f"row{i}"].inputs[1].default_value = (row[0], row[1], 0.0)
-        nt.nodes[f"offset{i}"].inputs[1].default_value = row[2]
-    nt.links.new(tex.outputs["Color"], bsdf.inputs["Color"])
+    nt.nodes["seam_offset"].inputs[1].default_value = st.seam_offset_m
+    nt.nodes["hem_offset"].inputs[1].default_value = st.hem_offset_m
+    nt.nodes["seam_halfwidth"].inputs[1].default_value = 0.5 * st.width_m
+    nt.nodes["hem_halfwidth"].inputs[1].default_value = 0.5 * st.width_m
+    nt.nodes["tone"].inputs["Scale"].default_value = st.tone
+    thread = nt.nodes["thread"]
+    _socket(thread.inputs, "Factor", "VALUE").default_value = 0.0 if st.colour is None else 1.0
+    _socket(thread.inputs, "B", "RGBA").default_value = (*(st.colour or (0.0, 0.0, 0.0)), 1.0)
 
 
 def forget_images() -> None:

@@ -34,6 +34,9 @@ def mesh_object(scene: bpy.types.Scene, m: MeshDesc) -> bpy.types.Object:
     if m.uv is not None:
         layer = mesh.uv_layers.new(name="UVMap")
         layer.data.foreach_set("uv", np.ascontiguousarray(m.uv, dtype=np.float32).ravel())
+    for key, values in m.corner_attributes.items():
+        attr = mesh.attributes.new(key, "FLOAT", "CORNER")
+        attr.data.foreach_set("value", np.ascontiguousarray(values, dtype=np.float32).ravel())
     if m.material_index is not None:
         mesh.polygons.foreach_set("material_index", np.ascontiguousarray(m.material_index, dtype=np.int32))
     mesh.polygons.foreach_set("use_smooth", np.full(len(faces), m.smooth, dtype=bool))

@@ -90,6 +90,8 @@ class DrapedGarment:
     uv: np.ndarray           # (M, 3, 2) float32 per-corner flat coordinates, metres
     panel_group: np.ndarray  # (M,) int32
     fit: dict = field(default_factory=dict)  # measured ease and class (garments/fit.py); {} for external meshes
+    # (M,) int32 flat panel of each face: where the seams are (scene/stitching.py); None from old caches
+    face_panel: np.ndarray | None = None
 
 
 @dataclass
@@ -122,8 +124,9 @@ def save_result(path: Path, result: DrapeResult) -> None:
     meta = {"key": result.key, "gates": result.gates.to_dict(), "garments": []}
     for i, g in enumerate(result.garments):
         meta["garments"].append({"model_id": g.model_id, "garment_type": g.garment_type, "fit": g.fit})
-        for name in ("vertices", "faces", "uv", "panel_group"):
-            arrays[f"g{i}_{name}"] = getattr(g, name)
+        for name in ("vertices", "faces", "uv", "panel_group", "face_panel"):
+            if getattr(g, name) is not None:
+                arrays[f"g{i}_{name}"] = getattr(g, name)
     arrays["meta"] = np.frombuffer(json.dumps(meta).encode(), np.uint8)
     buf = io.BytesIO()
     np.savez_compressed(buf, **arrays)
@@ -137,7 +140,8 @@ def load_result(path: Path) -> DrapeResult:
     with np.load(path) as z:
         meta = json.loads(z["meta"].tobytes().decode())
         garments = [DrapedGarment(m["model_id"], m["garment_type"], z[f"g{i}_vertices"], z[f"g{i}_faces"],
-                                  z[f"g{i}_uv"], z[f"g{i}_panel_group"], m.get("fit", {}))
+                                  z[f"g{i}_uv"], z[f"g{i}_panel_group"], m.get("fit", {}),
+                                  z[f"g{i}_face_panel"] if f"g{i}_face_panel" in z else None)
                     for i, m in enumerate(meta["garments"])]
     return DrapeResult(garments, GateReport(**meta["gates"]), meta["key"], cached=True)
 
@@ -284,7 +288,8 @@ def _result(prep: PreparedOutfit, final: np.ndarray, gates: GateReport, key: str
         v = final[g.offset:g.offset + n]
         wv, wf, _ = weld(v, g.mesh.faces, g.mesh.seam_pairs)
         fit = measured_fit(g.flat, get_template(g.spec.garment_type).ROLE, drafted_for) if g.flat else {}
-        out.append(DrapedGarment(g.spec.model_id, g.spec.garment_type, wv, wf, g.mesh.uv, g.panel_group, fit))
+        out.append(DrapedGarment(g.spec.model_id, g.spec.garment_type, wv, wf, g.mesh.uv, g.panel_group, fit,
+                                 g.mesh.face_panel.astype(np.int32)))
     return DrapeResult(out, gates, key)
 
 

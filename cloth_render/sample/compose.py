@@ -11,6 +11,7 @@ from cloth_render.dataset.passes import SEG_FIRST_GARMENT, SEG_SKIN
 from cloth_render.sample import camera as cam
 from cloth_render.sample.spec import DrapeSpec, VariantSpec
 from cloth_render.scene.desc import (
+    STITCH_ATTRIBUTES,
     CameraDesc,
     Material,
     MeshDesc,
@@ -18,6 +19,7 @@ from cloth_render.scene.desc import (
     Variant,
 )
 from cloth_render.scene.shell import thicken
+from cloth_render.scene.stitching import distances
 from cloth_render.textures import TextureLibrary, uv_transform
 
 BODY = "body"
@@ -60,8 +62,13 @@ def build_scene(body_vertices: np.ndarray, body_faces: np.ndarray, body_uv: np.n
                        SEG_SKIN, uv=np.asarray(body_uv, np.float32))]
     for i, g in enumerate(garments):
         t = float(thickness_m[i]) if i < len(thickness_m) else 0.0
-        v, f, uv, mi = thicken(g.vertices, g.faces, g.uv, g.panel_group, t)
-        meshes.append(MeshDesc(garment_name(i), v, f, SEG_FIRST_GARMENT + i, uv=uv, material_index=mi))
+        # thread distances ride with the UVs through the shell (both are per-corner flat data)
+        corner = np.concatenate([np.asarray(g.uv, np.float32),
+                                 distances(g.faces, g.uv, getattr(g, "face_panel", None))], axis=2)
+        v, f, corner, mi = thicken(g.vertices, g.faces, corner, g.panel_group, t)
+        attrs = {name: corner[..., 2 + k] for k, name in enumerate(STITCH_ATTRIBUTES)}
+        meshes.append(MeshDesc(garment_name(i), v, f, SEG_FIRST_GARMENT + i, uv=corner[..., :2],
+                               material_index=mi, corner_attributes=attrs))
     cloth = np.concatenate([m.vertices for m in meshes[1:]]) if garments else meshes[0].vertices
     cg, rg = bounding_sphere(cloth)
     cb, rb = bounding_sphere(meshes[0].vertices)
@@ -86,7 +93,8 @@ def variant(drape: DrapeSpec, v: VariantSpec, scene: DrapedScene, textures: Text
             m = np.asarray(uv_transform(c, entry), float)
             group_mats.append(Material(f"{c.texture_id}", texture=str(entry.path), colour_space=entry.colour_space,
                                        uv_transform=tuple(tuple(float(x) for x in row) for row in m),
-                                       roughness=CLOTH_ROUGHNESS))
+                                       roughness=CLOTH_ROUGHNESS,
+                                       stitch=v.stitches[gi] if gi < len(v.stitches) else None))
         mats[name] = tuple(group_mats)
     if v.camera.framing == "body":
         centre, radius = scene.centre_body, scene.radius_body

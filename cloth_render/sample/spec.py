@@ -2,7 +2,7 @@
 
 Sample i belongs to drape group i // renders_per_drape. The group's drape
 (body, pose, outfit) is drawn from hash(run seed, "drape", group, attempt); the
-sample's variant (textures, lights, camera, render seed) from
+sample's variant (textures, thread, lights, camera, render seed) from
 hash(run seed, "variant", i, attempt). Nothing here touches Blender, so specs can
 be drawn, diffed and tested anywhere; the worker only realises them.
 """
@@ -23,6 +23,8 @@ from cloth_render.sample import seeding
 from cloth_render.sample.camera import CameraSpec, draw_camera
 from cloth_render.sample.lighting import LightingSpec, draw_lighting
 from cloth_render.sample.seeding import sample_key
+from cloth_render.sample.stitching import draw_stitch, stitch_from_dict, stitch_to_dict
+from cloth_render.scene.desc import Stitch
 from cloth_render.textures import (
     TextureChoice,
     TextureLibrary,
@@ -79,18 +81,21 @@ class VariantSpec:
     lighting: LightingSpec
     camera: CameraSpec
     render_seed: int
+    # stitches[g]: garment g's visible thread, None where none shows (sample/stitching.py)
+    stitches: tuple[Stitch | None, ...] = ()
 
     def to_dict(self) -> dict[str, Any]:
         return {"index": self.index, "attempt": self.attempt, "seed": self.seed,
                 "textures": [[c.to_dict() for c in g] for g in self.textures],
                 "lighting": self.lighting.to_dict(), "camera": self.camera.to_dict(),
-                "render_seed": self.render_seed}
+                "render_seed": self.render_seed, "stitches": [stitch_to_dict(x) for x in self.stitches]}
 
     @staticmethod
     def from_dict(d: dict) -> "VariantSpec":
         tex = tuple(tuple(TextureChoice.from_dict(c) for c in g) for g in d["textures"])
         return VariantSpec(d["index"], d["attempt"], d["seed"], tex, LightingSpec.from_dict(d["lighting"]),
-                           CameraSpec.from_dict(d["camera"]), d["render_seed"])
+                           CameraSpec.from_dict(d["camera"]), d["render_seed"],
+                           tuple(stitch_from_dict(x) for x in d.get("stitches", [])))
 
 
 @dataclass(frozen=True)
@@ -143,11 +148,13 @@ def draw_variant(cfg: RunConfig, libs: Libraries, index: int, drape: DrapeSpec,
             draw_choice(g, libs.textures, single_colour=single, scale_range=tcfg.scale,
                         rotation_range=tcfg.rotation_deg)
             for _ in range(n_groups)))
+    sg = seeding.rng(seed, "stitching")   # own stream: thread settings never shift the other draws
     return VariantSpec(
         index=index, attempt=attempt, seed=seed, textures=tuple(textures),
         lighting=draw_lighting(seeding.rng(seed, "lighting"), cfg.lighting),
         camera=draw_camera(seeding.rng(seed, "camera"), cfg.camera),
         render_seed=seeding.derive_seed(seed, "cycles") % (2 ** 31),
+        stitches=tuple(draw_stitch(sg, cfg.stitching) for _ in panel_groups),
     )
 
 

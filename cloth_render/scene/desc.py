@@ -49,6 +49,24 @@ class Material:
     # 3x3 affine map from mesh UV (metres on the flats) to texture coordinates (tiles).
     uv_transform: tuple[tuple[float, ...], ...] = ((1.0, 0.0, 0.0), (0.0, 1.0, 0.0), (0.0, 0.0, 1.0))
     roughness: float = 0.0              # Oren-Nayar roughness; 0 = Lambert
+    stitch: "Stitch | None" = None      # thread drawn along seams and hems (needs the mesh's stitch attributes)
+
+
+@dataclass(frozen=True)
+class Stitch:
+    """Visible thread: a line `width_m` wide at `seam_offset_m` beside every seam and
+    `hem_offset_m` in from every open edge, measured on the flats (scene/stitching.py).
+    Its colour is `colour` (linear RGB) or, when None, the fabric's own times `tone`
+    (tone-on-tone thread, a little darker or lighter than the cloth)."""
+    width_m: float
+    seam_offset_m: float
+    hem_offset_m: float
+    colour: tuple[float, float, float] | None = None
+    tone: float = 1.0
+
+
+# corner attributes the cloth shader reads: distance on the flat to the nearest seam / open edge (m)
+STITCH_ATTRIBUTES = ("seam_distance", "hem_distance")
 
 
 @dataclass
@@ -60,6 +78,8 @@ class MeshDesc:
     uv: np.ndarray | None = None          # (M, 3, 2) per-corner UV
     material_index: np.ndarray | None = None  # (M,) index into the variant's materials for this mesh
     smooth: bool = True
+    # per-corner float attributes for the shaders, name -> (M, 3) (e.g. STITCH_ATTRIBUTES)
+    corner_attributes: dict[str, np.ndarray] = field(default_factory=dict)
 
     def validate(self) -> None:
         v, f = np.asarray(self.vertices), np.asarray(self.faces)
@@ -71,6 +91,10 @@ class MeshDesc:
             raise ValueError(f"mesh {self.name!r}: uv must be (M, 3, 2), got {np.shape(self.uv)}")
         if self.material_index is not None and np.shape(self.material_index) != (len(f),):
             raise ValueError(f"mesh {self.name!r}: material_index must have one entry per face")
+        for key, a in self.corner_attributes.items():
+            if np.shape(a) != (len(f), 3) or not np.isfinite(a).all():
+                raise ValueError(f"mesh {self.name!r}: corner attribute {key!r} must be a finite (M, 3) array, "
+                                 f"got shape {np.shape(a)}")
 
 
 @dataclass(frozen=True)

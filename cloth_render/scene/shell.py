@@ -30,7 +30,8 @@ def boundary_edges(faces: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
 
 def thicken(vertices: np.ndarray, faces: np.ndarray, uv: np.ndarray, material_index: np.ndarray,
             thickness_m: float) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
-    """(vertices, faces, per-corner uv, material index) of the shell; unchanged if thickness is 0."""
+    """(vertices, faces, per-corner uv, material index) of the shell; unchanged if thickness is 0.
+    uv may carry more per-corner channels than two (M, 3, C): each is copied like the UVs."""
     v = np.asarray(vertices, np.float64)
     f = np.asarray(faces, np.int64)
     uv = np.asarray(uv, np.float32)

@@ -19,9 +19,10 @@ render:
   samples: 32
   renders_per_drape: 8
   shard_size: 32
-  # The committed Table 1 (docs/results.md) was rendered plain (before the paper config took
-  # render.denoise: shading); drop this to train on denoised labels.
-  set: [render.denoise=none]
+  # The committed Table 1 (docs/results.md) was rendered plain and without visible thread
+  # (before the paper config took render.denoise: shading and stitching); drop these to train
+  # on denoised labels with stitched seams.
+  set: [render.denoise=none, stitching.probability=0]
   splits:
     train: {n: 128, seed: 101}
     val: {n: 32, seed: 202}

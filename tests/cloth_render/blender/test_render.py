@@ -19,6 +19,7 @@ from cloth_render.scene.desc import (  # noqa: E402  # noqa: E402
     MeshDesc,
     PointLight,
     SceneDesc,
+    Stitch,
     Variant,
 )
 
@@ -234,3 +235,48 @@ def test_cloth_thickness_shows_edge_on_and_keeps_the_identity():
     assert intrinsics.check(p[Pass.IMAGE], p[Pass.ALBEDO], p[Pass.SHADING], p[Pass.ALPHA]).ok
     lit = p[Pass.ALPHA].reshape(RES, RES) > 0.99
     assert np.allclose(p[Pass.ALBEDO][lit], (0.6, 0.4, 0.3), atol=1e-3)   # the rim carries the cloth's albedo
+
+
+def test_thread_is_drawn_beside_the_seam_and_in_from_the_hems_in_the_albedo_only():
+    from cloth_render.scene.desc import STITCH_ATTRIBUTES
+    from cloth_render.scene.stitching import distances
+
+    # A 4 m sheet of two panels welded at x = 0 (the right panel's flat shifted in u), seen from
+    # above at 6.25 cm a pixel; thread exaggerated to be resolved: 25 cm wide, 50 cm beside the
+    # seam, 75 cm in from the open edges.
+    n = 9
+    xs = np.linspace(-2.0, 2.0, n)
+    x, y = np.meshgrid(xs, xs)
+    v = np.stack([x.ravel(), y.ravel(), np.zeros(x.size)], 1).astype(np.float32)
+    f = np.array([[i * n + j, i * n + j + 1, (i + 1) * n + j + 1] for i in range(n - 1) for j in range(n - 1)]
+                 + [[i * n + j, (i + 1) * n + j + 1, (i + 1) * n + j] for i in range(n - 1) for j in range(n - 1)],
+                 np.int32)
+    uv = v[f][..., :2].copy()
+    uv[v[f][:, :, 0].mean(1) > 0, :, 0] += 10.0
+    d = distances(f, uv)
+    attrs = {name: d[..., k] for k, name in enumerate(STITCH_ATTRIBUTES)}
+    sheet = MeshDesc("sheet", v, f, 2, uv=uv, smooth=False, corner_attributes=attrs)
+    lighting = LightingSpec(0.5, 0.2, 0.0, (PointLight((0.3, 0.4, 3.0), 200.0, 0.0, 0.0),))
+    base = (0.6, 0.4, 0.3)
+    for stitch, thread in ((Stitch(0.25, 0.5, 0.75, colour=(0.1, 0.8, 0.1)), (0.1, 0.8, 0.1)),
+                           (Stitch(0.25, 0.5, 0.75, tone=0.5), (0.3, 0.2, 0.15))):
+        out = render([sheet], lighting, top_down(), {"sheet": (Material("cloth", base, stitch=stitch),)}, samples=8)
+        p = out.passes
+        assert intrinsics.check(p[Pass.IMAGE], p[Pass.ALBEDO], p[Pass.SHADING], p[Pass.ALPHA]).ok
+        a = p[Pass.ALBEDO]
+        px = (np.arange(RES) + 0.5) / RES * 4.0 - 2.0          # pixel centres, x of a column / -y of a row
+        rows = np.abs(px) < 0.9                                 # clear of the hem bands top and bottom
+        for col in np.flatnonzero(np.abs(np.abs(px) - 0.5) < 0.04):       # beside the seam, both sides
+            np.testing.assert_allclose(a[rows, col], np.broadcast_to(thread, (rows.sum(), 3)), atol=2e-3)
+        for col in np.flatnonzero(np.abs(np.abs(px) - 1.25) < 0.04):      # the hem stitch, left and right
+            np.testing.assert_allclose(a[rows, col], np.broadcast_to(thread, (rows.sum(), 3)), atol=2e-3)
+        for col in np.flatnonzero((np.abs(px) < 0.3) | (np.abs(np.abs(px) - 0.9) < 0.1)):  # on the seam, between
+            np.testing.assert_allclose(a[rows, col], np.broadcast_to(base, (rows.sum(), 3)), atol=2e-3)
+        # the shading does not see the thread: the same sheet without it has the same light wherever
+        # a pixel is all thread or all cloth (at a band's edge Cycles' light pass is the light
+        # weighted by the albedo it saw, so it moves a little there; the identity still holds)
+        plain = render([sheet], lighting, top_down(), {"sheet": (Material("cloth", base),)}, samples=8)
+        pure = (np.abs(a - base).max(-1) < 2e-3) | (np.abs(a - thread).max(-1) < 2e-3)
+        assert pure.mean() > 0.7
+        diff = np.abs(plain.passes[Pass.SHADING] - p[Pass.SHADING]).max(-1)
+        assert np.median(diff[pure]) < 1e-5 and np.percentile(diff[pure], 99) < 0.02

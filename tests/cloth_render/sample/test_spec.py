@@ -52,3 +52,23 @@ def test_textures_follow_the_single_colour_fraction(smoke_setup):
     for garment in s.variant.textures:
         for choice in garment:
             assert libs.textures.by_id(choice.texture_id).single_colour
+
+
+def test_thread_follows_the_stitching_probability_and_never_shifts_other_draws(smoke_setup):
+    cfg, libs = smoke_setup
+    g = _groups(cfg, libs, 0)
+    none = config.load(config.PROJECT_ROOT / "pipelines/smoke.yaml", {"stitching.probability": 0.0})
+    every = config.load(config.PROJECT_ROOT / "pipelines/smoke.yaml", {"stitching.probability": 1.0,
+                                                                     "stitching.contrast_fraction": 0.0})
+    a, b = draw_sample(none, libs, "r", 0, g), draw_sample(every, libs, "r", 0, g)
+    assert len(a.variant.stitches) == len(g) and all(s is None for s in a.variant.stitches)
+    assert all(s is not None and s.colour is None and 0.5 <= s.tone <= 0.85 for s in b.variant.stitches)
+    for s in b.variant.stitches:
+        assert 0.0008 <= s.width_m <= 0.0015 and 0.002 <= s.seam_offset_m <= 0.007
+    assert a.variant.textures == b.variant.textures and a.variant.lighting == b.variant.lighting
+    assert a.variant.camera == b.variant.camera
+    # the JSON round trip keeps the thread; a sample JSON written before stitching loads without it
+    d = json.loads(json.dumps(b.to_dict()))
+    assert SampleSpec.from_dict(d).variant.stitches == b.variant.stitches
+    del d["variant"]["stitches"]
+    assert SampleSpec.from_dict(d).variant.stitches == ()
