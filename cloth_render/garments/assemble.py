@@ -11,6 +11,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from cloth_render.garments.body import BodySurface
+from cloth_render.garments.details import add_details
 from cloth_render.garments.external import load_external
 from cloth_render.garments.flat import GarmentFlat, validate
 from cloth_render.garments.measure import BodyMeasurements, Slicer, measure_body
@@ -55,7 +56,9 @@ def build_flat(spec: GarmentSpec, m: BodyMeasurements, skin_offset_m: float = 0.
     for the body inflated by that much (BodyMeasurements.inflated), so a parameter's ease
     stays ease over the skin instead of being eaten by the collision distance.
     """
-    flat = get_template(spec.garment_type).build(spec.model_id, dict(spec.params), m.inflated(skin_offset_m))
+    drafted_for = m.inflated(skin_offset_m)
+    flat = add_details(get_template(spec.garment_type).build(spec.model_id, dict(spec.params), drafted_for),
+                       drafted_for)
     validate(flat)
     return flat.with_layer(spec.layer)
 

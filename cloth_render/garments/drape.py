@@ -92,6 +92,8 @@ class DrapedGarment:
     fit: dict = field(default_factory=dict)  # measured ease and class (garments/fit.py); {} for external meshes
     # (M,) int32 flat panel of each face: where the seams are (scene/stitching.py); None from old caches
     face_panel: np.ndarray | None = None
+    # (K, 5) float32 stitched detail segments (garments/details.py): panel, u0, v0, u1, v1 (metres)
+    details: np.ndarray | None = None
 
 
 @dataclass
@@ -124,7 +126,7 @@ def save_result(path: Path, result: DrapeResult) -> None:
     meta = {"key": result.key, "gates": result.gates.to_dict(), "garments": []}
     for i, g in enumerate(result.garments):
         meta["garments"].append({"model_id": g.model_id, "garment_type": g.garment_type, "fit": g.fit})
-        for name in ("vertices", "faces", "uv", "panel_group", "face_panel"):
+        for name in ("vertices", "faces", "uv", "panel_group", "face_panel", "details"):
             if getattr(g, name) is not None:
                 arrays[f"g{i}_{name}"] = getattr(g, name)
     arrays["meta"] = np.frombuffer(json.dumps(meta).encode(), np.uint8)
@@ -141,7 +143,8 @@ def load_result(path: Path) -> DrapeResult:
         meta = json.loads(z["meta"].tobytes().decode())
         garments = [DrapedGarment(m["model_id"], m["garment_type"], z[f"g{i}_vertices"], z[f"g{i}_faces"],
                                   z[f"g{i}_uv"], z[f"g{i}_panel_group"], m.get("fit", {}),
-                                  z[f"g{i}_face_panel"] if f"g{i}_face_panel" in z else None)
+                                  z[f"g{i}_face_panel"] if f"g{i}_face_panel" in z else None,
+                                  z[f"g{i}_details"] if f"g{i}_details" in z else None)
                     for i, m in enumerate(meta["garments"])]
     return DrapeResult(garments, GateReport(**meta["gates"]), meta["key"], cached=True)
 
@@ -289,8 +292,17 @@ def _result(prep: PreparedOutfit, final: np.ndarray, gates: GateReport, key: str
         wv, wf, _ = weld(v, g.mesh.faces, g.mesh.seam_pairs)
         fit = measured_fit(g.flat, get_template(g.spec.garment_type).ROLE, drafted_for) if g.flat else {}
         out.append(DrapedGarment(g.spec.model_id, g.spec.garment_type, wv, wf, g.mesh.uv, g.panel_group, fit,
-                                 g.mesh.face_panel.astype(np.int32)))
+                                 g.mesh.face_panel.astype(np.int32), detail_segments(g.flat)))
     return DrapeResult(out, gates, key)
+
+
+def detail_segments(flat) -> np.ndarray:
+    """(K, 5) [panel, u0, v0, u1, v1] of every detail line of the flat, metres (empty for none)."""
+    rows = [(i, *a, *b) for i, p in enumerate(flat.panels) for line in p.details
+            for a, b in zip(line[:-1], line[1:])] if flat is not None else []
+    out = np.asarray(rows, np.float32).reshape(-1, 5)
+    out[:, 1:] /= 100.0
+    return out
 
 
 def drape(outfit: OutfitSpec, body_frames: np.ndarray, body_faces: np.ndarray, settings: DrapeSection | None = None,

@@ -69,6 +69,8 @@ class Panel:
     # cloth. It starts one layer gap further out and the drape turns on self-collision so it
     # stays outside; its seam runs the same way as its partner's edge (reverse=False).
     facing: bool = False
+    # stitched lines on the flat (cm, this panel's frame): pockets, plackets, yokes (details.py)
+    details: tuple[tuple[tuple[float, float], ...], ...] = ()
 
     def outline(self) -> np.ndarray:
         """(N, 2) corner-to-corner outline without the repeated closing point."""
@@ -168,7 +170,8 @@ def curve(points: list[tuple[float, float]], n: int = 12) -> tuple[tuple[float, 
 def mirror_panel(panel: Panel, name: str, placement: Placement) -> Panel:
     """Mirror x -> -x (a left piece from a right one), keeping the outline counter-clockwise."""
     edges = tuple(Edge(e.name, tuple((-x, y) for x, y in reversed(e.points))) for e in reversed(panel.edges))
-    return Panel(name, edges, placement, panel.group, panel.facing)
+    details = tuple(tuple((-x, y) for x, y in line) for line in panel.details)
+    return Panel(name, edges, placement, panel.group, panel.facing, details)
 
 
 # ------------------------------------------------------------------ validation

@@ -64,7 +64,8 @@ def build_scene(body_vertices: np.ndarray, body_faces: np.ndarray, body_uv: np.n
         t = float(thickness_m[i]) if i < len(thickness_m) else 0.0
         # thread distances ride with the UVs through the shell (both are per-corner flat data)
         corner = np.concatenate([np.asarray(g.uv, np.float32),
-                                 distances(g.faces, g.uv, getattr(g, "face_panel", None))], axis=2)
+                                 distances(g.faces, g.uv, getattr(g, "face_panel", None),
+                                           getattr(g, "details", None))], axis=2)
         v, f, corner, mi = thicken(g.vertices, g.faces, corner, g.panel_group, t)
         attrs = {name: corner[..., 2 + k] for k, name in enumerate(STITCH_ATTRIBUTES)}
         meshes.append(MeshDesc(garment_name(i), v, f, SEG_FIRST_GARMENT + i, uv=corner[..., :2],

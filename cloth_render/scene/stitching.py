@@ -90,9 +90,12 @@ def _segment_distance(points: np.ndarray, a: np.ndarray, b: np.ndarray) -> np.nd
     return out
 
 
-def distances(faces: np.ndarray, uv: np.ndarray, face_panel: np.ndarray | None = None) -> np.ndarray:
+def distances(faces: np.ndarray, uv: np.ndarray, face_panel: np.ndarray | None = None,
+              details: np.ndarray | None = None) -> np.ndarray:
     """(M, 3, 2) float32: per face corner, the distance (metres, on its panel's flat) to the
-    nearest seam [..., 0] and to the nearest open edge [..., 1]; FAR where the panel has none."""
+    nearest seam [..., 0] and to the nearest open edge [..., 1]; FAR where the panel has none.
+    details: (K, 5) [panel, u0, v0, u1, v1] lines stitched like seams (pockets, plackets:
+    garments/details.py); their panel numbers are face_panel's, so they need it."""
     uv = np.asarray(uv, np.float64)
     m = len(faces)
     out = np.full((m, 3, 2), np.inf)
@@ -107,5 +110,10 @@ def distances(faces: np.ndarray, uv: np.ndarray, face_panel: np.ndarray | None =
         mine = in_panel[face]
         for j, kind in enumerate((seam, open_edge)):
             sel = mine & kind
-            out[in_panel, :, j] = _segment_distance(corners, start[sel], end[sel]).reshape(-1, 3)
+            a, b = start[sel], end[sel]
+            if j == 0 and details is not None and face_panel is not None and len(details):
+                fp = np.asarray(face_panel)[in_panel][0]
+                extra = np.asarray(details, np.float64)[np.asarray(details)[:, 0] == fp]
+                a, b = np.vstack([a, extra[:, 1:3]]), np.vstack([b, extra[:, 3:5]])
+            out[in_panel, :, j] = _segment_distance(corners, a, b).reshape(-1, 3)
     return np.minimum(out, FAR).astype(np.float32)

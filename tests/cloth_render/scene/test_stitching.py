@@ -65,3 +65,14 @@ def test_a_welded_tshirt_has_thread_distance_zero_on_every_sewn_and_every_open_v
     # elsewhere the distances are positive and no farther than half a panel's width
     inner = ~at_sewn & ~at_open
     assert d[..., 0][inner].min() > 0.005 and d[..., 0].max() < 0.4
+
+
+def test_detail_lines_are_stitched_like_seams_on_their_own_panel_only():
+    v, f, uv, panel = two_panels()
+    # a vertical line at x = -1 on the left panel (panel 0): its flat coordinates are its own
+    details = np.array([[0, -1.0, -2.0, -1.0, 2.0]], np.float32)
+    d = distances(f, uv, panel, details)
+    x = v[f][..., 0]
+    left = panel == 0
+    np.testing.assert_allclose(d[left][..., 0], np.minimum(np.abs(x[left]), np.abs(x[left] + 1.0)), atol=1e-6)
+    np.testing.assert_allclose(d[~left][..., 0], np.abs(x[~left]), atol=1e-6)
