@@ -119,6 +119,9 @@ class GarmentSection:
     fabrics: Path = Path("assets_manifest/fabrics.yaml")
     # Restrict to these garment types (empty = all in the manifest).
     types: tuple[str, ...] = ()
+    # Render each garment as a shell of its fabric's thickness (fabrics.yaml thickness_mm,
+    # scene/shell.py); false = the zero-thickness sheets the cloth simulation produces.
+    thickness: bool = True
 
 
 @dataclass(frozen=True)

@@ -170,7 +170,7 @@ class Worker:
             t0 = time.perf_counter()
             avatar = self.avatar
             dscene = compose.build_scene(body, avatar.faces, avatar.uv[avatar.face_uv], result.garments,
-                                         compose.thickness_of(drape_spec.outfit))
+                                         compose.thickness_of(drape_spec.outfit, self.cfg.garments.thickness))
             bscene = BlenderScene(dscene.desc, self.cfg.render, self.passes)
             groups = tuple(int(g.panel_group.max()) + 1 if len(g.panel_group) else 1 for g in result.garments)
             fit = [dict(g.fit, model_id=g.model_id) for g in result.garments]

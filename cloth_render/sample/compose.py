@@ -49,9 +49,10 @@ def bounding_sphere(points: np.ndarray) -> tuple[np.ndarray, float]:
     return centre, float(np.linalg.norm(points - centre, axis=1).max())
 
 
-def thickness_of(outfit) -> list[float]:
-    """Each garment's rendered cloth thickness (m) from its fabric (fabrics.yaml thickness_mm)."""
-    return [float(g.fabric_params.get("thickness_mm", 0.0)) / 1000.0 for g in outfit.garments]
+def thickness_of(outfit, enabled: bool = True) -> list[float]:
+    """Each garment's rendered cloth thickness (m) from its fabric (fabrics.yaml thickness_mm);
+    zeros when disabled (the config's garments.thickness: false)."""
+    return [float(g.fabric_params.get("thickness_mm", 0.0)) / 1000.0 if enabled else 0.0 for g in outfit.garments]
 
 
 def build_scene(body_vertices: np.ndarray, body_faces: np.ndarray, body_uv: np.ndarray,

@@ -53,3 +53,24 @@ def test_too_few_texture_choices_is_an_error(smoke_setup):
     v = draw_variant(cfg, libs, 0, drape, tuple(1 for _ in range(n)))
     with pytest.raises(ValueError, match="3 panel groups but only 1 texture choices"):
         compose.variant(drape, v, scene, libs.textures, 96)
+
+
+def test_garments_carry_their_thread_distances_and_thickness_can_be_switched_off(smoke_setup):
+    cfg, libs = smoke_setup
+    drape = draw_drape(cfg, libs, 0)
+    assert compose.thickness_of(drape.outfit, enabled=False) == [0.0] * len(drape.outfit.garments)
+    assert all(t > 0 for t in compose.thickness_of(drape.outfit))
+    bv, bf, buv, _ = box((-0.2, -0.1, 0.0), (0.2, 0.1, 1.7))
+    v, f, _, groups = box((-0.25, -0.15, 0.8), (0.25, 0.15, 1.2))
+    uv = v[f][..., [0, 2]].copy()                  # one flat panel: every edge of the two quads is open
+    scene = compose.build_scene(bv, bf, buv, [FakeGarment(v, f, uv, groups)], thickness_m=[0.004])
+    mesh = scene.desc.meshes[1]
+    attrs = mesh.corner_attributes
+    assert set(attrs) == {"seam_distance", "hem_distance"}
+    assert all(a.shape == (len(mesh.faces), 3) for a in attrs.values())
+    assert (attrs["hem_distance"] < 1e-6).all()    # every corner of this sheet sits on an open edge
+    assert (attrs["seam_distance"] == 10.0).all()  # and there is no seam anywhere
+    var, _ = compose.variant(drape, draw_variant(cfg, libs, 0, drape, (1,) * len(drape.outfit.garments)),
+                             scene, libs.textures, 96)
+    assert var.materials[compose.garment_name(0)][0].stitch == draw_variant(
+        cfg, libs, 0, drape, (1,) * len(drape.outfit.garments)).stitches[0]
