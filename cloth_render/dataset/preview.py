@@ -88,6 +88,45 @@ def pairs_sheet(samples: list[shards.Sample], columns: int = 4, tile: int = 256)
     return Image.fromarray(np.concatenate(rows, axis=0))
 
 
+def _index_of(key: str) -> str:
+    return key.rsplit("-", 1)[-1]
+
+
+def busiest_window(a: np.ndarray, b: np.ndarray, size: int) -> tuple[int, int]:
+    """Top-left corner of the size x size window where two renders differ most (summed |a - b|)."""
+    d = np.abs(np.asarray(a, np.float32) - np.asarray(b, np.float32)).sum(-1)
+    c = np.pad(d.cumsum(0).cumsum(1), ((1, 0), (1, 0)))
+    sums = c[size:, size:] - c[:-size, size:] - c[size:, :-size] + c[:-size, :-size]
+    r, col = np.unravel_index(int(np.argmax(sums)), sums.shape)
+    return int(r), int(col)
+
+
+def compare_sheet(before: list[shards.Sample], after: list[shards.Sample], zoom: int = 2) -> Image.Image:
+    """Before/after of the same samples (matched by index, e.g. one seed rendered with two
+    settings): per sample the window where the albedos differ most, as
+    [before image | after image | before albedo | after albedo], enlarged `zoom` times."""
+    by_index = {_index_of(s.key): s for s in after}
+    rows = []
+    for s in before:
+        t = by_index.get(_index_of(s.key))
+        if t is None:
+            continue
+        res = s.passes[Pass.IMAGE].shape[0]
+        size = max(16, res // 4)
+        r, c = busiest_window(s.passes[Pass.ALBEDO], t.passes[Pass.ALBEDO], size)
+        tiles = []
+        for x, kind, norm in ((s, Pass.IMAGE, True), (t, Pass.IMAGE, True), (s, Pass.ALBEDO, False),
+                              (t, Pass.ALBEDO, False)):
+            full = tone_map(x.passes[kind], x.passes[Pass.ALPHA], normalise=norm)
+            crop = full[r:r + size, c:c + size]
+            tiles.append(np.pad(np.kron(crop, np.ones((zoom, zoom, 1), np.uint8)), ((0, 4), (0, 4), (0, 0)),
+                                constant_values=255))
+        rows.append(np.concatenate(tiles, axis=1))
+    if not rows:
+        raise ValueError("no sample index is in both runs: render the same --seed and --n with both settings")
+    return Image.fromarray(np.concatenate(rows, axis=0))
+
+
 def pick(root: Path, count: int, seed: int = 0) -> list[shards.Sample]:
     index = shards.load_index(root)
     keys = [(name, k) for name, e in sorted(index["shards"].items()) for k in e["keys"]]
@@ -241,10 +280,15 @@ def main(argv=None, load_textures: Callable | None = None) -> int:
     ap.add_argument("--seed", type=int, default=0, help="which samples are picked")
     ap.add_argument("--pairs", action="store_true",
                     help="also write pairs_sheet.png: the same samples as (image | shading) pairs, 4 a row")
+    ap.add_argument("--compare", type=Path, default=None, metavar="OTHER",
+                    help="also write compare_sheet.png: where the same samples of OTHER (same seed, other "
+                         "settings) differ most, DIR's image and albedo beside OTHER's")
     args = ap.parse_args(argv)
     out = args.out or args.dir / "preview"
     try:
         pathargs.existing_dir(args.dir, "DIR")
+        if args.compare is not None:
+            pathargs.existing_dir(args.compare, "--compare")
         pathargs.output_dir(out, "--out")
         pathargs.output_file(args.dir / "README.md", "DIR")   # the card goes beside the data
     except pathargs.PathError as exc:
@@ -260,6 +304,14 @@ def main(argv=None, load_textures: Callable | None = None) -> int:
         contact_sheet(samples).save(out / "contact_sheet.png")
         if args.pairs:
             pairs_sheet(samples).save(out / "pairs_sheet.png")
+        if args.compare is not None:
+            others = [x for name in sorted(shards.load_index(args.compare)["shards"])
+                      for x in shards.read_shard(args.compare / "shards" / name)]
+            try:
+                compare_sheet(samples, others).save(out / "compare_sheet.png")
+            except ValueError as exc:
+                print(f"error: {args.compare}: {exc}", file=sys.stderr)
+                return 2
     card = dataset_card(args.dir, out, load_textures)
     print(f"wrote {out / 'contact_sheet.png'} ({len(samples)} samples) and {card}")
     if view.note():

@@ -1,7 +1,8 @@
 """Contact sheet: for every garment type, its flat panels beside the draped result.
 
 Flats are drawn to scale (a 10 cm grid) with each seam in its own colour on both edges it
-joins, so a mis-paired seam shows as two colours that do not match.  The drape is the real
+joins, so a mis-paired seam shows as two colours that do not match; details (pockets,
+plackets) as thin dark lines.  The drape is the real
 simulation (cached in the drape cache), shown front and side over the body, with its gates.
 """
 
@@ -54,6 +55,8 @@ def draw_flats(flat: GarmentFlat, height: int = TILE_H, gap_cm: float = 6.0) -> 
         for e in p.edges:
             c = edge_colour.get((p.name, e.name), (60, 60, 60))
             d.line(px(e.points, off), fill=c, width=3 if c != (60, 60, 60) else 1)
+        for line in p.details:   # pockets, plackets, yokes: stitched lines (garments/details.py)
+            d.line(px(line, off), fill=(40, 40, 40), width=1)
         d.text((10 + (off + p.outline()[:, 0].min()) * scale, height - 16), p.name, fill=(0, 0, 0))
     return img
 

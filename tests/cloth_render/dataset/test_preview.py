@@ -45,3 +45,26 @@ def test_card_says_what_the_image_is_in_each_denoise_mode(tmp_path):
     stats.update(denoise={"shading": 2}, seconds_denoise=[0.25, 0.35])
     line = preview.label_line(stats)
     assert "image = albedo × denoised shading" in line and "0.30 s per image" in line
+
+
+def test_compare_sheet_zooms_on_where_two_renders_of_the_same_samples_differ(tmp_path):
+    from cloth_render.dataset import shards
+    from cloth_render.dataset.passes import Pass
+
+    make_dataset(tmp_path / "a", n_shards=1, per_shard=2, seed=1)
+    a = list(shards.read_shard(tmp_path / "a/shards/shard-000000.tar"))
+    # "after": the same samples, one with a dark stripe painted into its albedo at rows 20-22, columns 4-9
+    b = []
+    for s in a:
+        p = dict(s.passes)
+        p[Pass.ALBEDO] = p[Pass.ALBEDO].copy()
+        p[Pass.ALBEDO][20:23, 4:10] = 0.0
+        b.append(shards.Sample(s.key.replace("fixture", "other"), p, s.meta))
+    assert preview.busiest_window(a[0].passes[Pass.ALBEDO], b[0].passes[Pass.ALBEDO], 16)[0] in range(7, 21)
+    sheet = preview.compare_sheet(a, b, zoom=2)
+    assert sheet.size == (4 * (16 * 2 + 4), 2 * (16 * 2 + 4))   # 2 samples x [image, image, albedo, albedo]
+    import pytest
+    with pytest.raises(ValueError, match="no sample index is in both runs"):
+        preview.compare_sheet(a, [])
+    # from the command line: a directory that is not there is one line naming the option
+    assert preview.main([str(tmp_path / "a"), "--compare", str(tmp_path / "missing")]) == 2
