@@ -28,6 +28,8 @@ from cloth_render.garments.measure import BodyMeasurements
 EDGE_INSET_CM = 0.4
 # pockets and other closed shapes keep this far inside their panel's outline
 POCKET_MARGIN_CM = 1.5
+# fitted bodices drawn with princess seam lines, front and back
+PRINCESS_TYPES = ("blazer", "dress", "long_dress")
 
 
 def _has(model_id: str, what: str) -> bool:
@@ -156,9 +158,29 @@ def _top_details(panel: Panel, flat: GarmentFlat, m: BodyMeasurements, model_id:
         x0, x1 = _row_extent(out, top - h / 2)
         for cx in ((0.5 * x0, 0.5 * x1) if closed_front else (0.5 * (x0 + x1),)):
             lines.append(_rect(cx, top, w, h))
+    if gtype in PRINCESS_TYPES:
+        lines += _princess(panel, out, chest)
     if gtype == "blazer" and on_left and not closed_front:
-        x0, x1 = _row_extent(out, chest)
-        lines.append(_rect(0.5 * (x0 + x1), chest + 1.0, 9.0, 2.2))   # the breast welt
+        # the breast welt, just below the armhole (the panel is too narrow between the lapel and the armhole above)
+        x0, x1 = _row_extent(out, chest - 5.0)
+        lines.append(_rect(0.5 * (x0 + x1), chest - 4.0, 9.0, 2.2))
+    return lines
+
+
+def _princess(panel: Panel, out: np.ndarray, chest: float) -> list[np.ndarray]:
+    """Princess seam lines: from the middle of each shoulder over the bust (or shoulder blade)
+    line to the hem, a little wider there; stitched only, the panel's shape is its own."""
+    lines = []
+    for name in ("shoulder_l", "shoulder_r"):
+        try:
+            sh = panel.edge(name).array()
+        except KeyError:
+            continue
+        top = _inward(panel, _walk(sh, sh[0], 0.5 * float(np.linalg.norm(sh[-1] - sh[0]))))
+        x0, x1 = _row_extent(out, out[:, 1].min() + 0.5)
+        bust = (top[0] * 0.85, chest)
+        hem_x = top[0] * 0.95 if x0 < top[0] < x1 else 0.5 * (x0 + x1)
+        lines.append(np.asarray(curve([tuple(top), bust, (hem_x, out[:, 1].min() + EDGE_INSET_CM)], n=12)))
     return lines
 
 
@@ -173,6 +195,8 @@ def add_details(flat: GarmentFlat, m: BodyMeasurements) -> GarmentFlat:
             lines = _leg_details(p, gtype, flat.name)
         elif p.placement.anchor == "torso" and p.name.startswith("front"):
             lines = _top_details(p, flat, m, flat.name)
+        elif p.placement.anchor == "torso" and p.name == "back" and gtype in PRINCESS_TYPES:
+            lines = _princess(p, p.outline(), panel_y(p, m, m.chest_z))
         kept = tuple(tuple(map(tuple, np.round(line, 3))) for line in lines if _inside(p, line))
         panels.append(replace(p, details=p.details + kept) if kept else p)
     return replace(flat, panels=tuple(panels))

@@ -26,7 +26,8 @@ def flats(setup, gtype):
     return [build_flat(garment_spec(x, 0), m, 0.008) for x in cat.models if x.garment_type == gtype]
 
 
-@pytest.mark.parametrize("gtype", ["jeans", "trousers", "shorts", "shirt", "coat", "blazer", "cardigan", "jacket"])
+@pytest.mark.parametrize("gtype", ["jeans", "trousers", "shorts", "shirt", "coat", "blazer", "cardigan", "jacket",
+                                   "dress", "long_dress"])
 def test_every_detail_lies_inside_its_panel(setup, gtype):
     total = 0
     for flat in flats(setup, gtype):
@@ -46,7 +47,9 @@ def test_the_types_carry_what_their_real_counterparts_have(setup):
     assert {len(f.panel("front").details) for f in flats(setup, "shirt")} == {2, 3}
     for f in flats(setup, "coat"):        # a pocket flap each side
         assert sum(len(p.details) for p in f.panels) == 2
-    for f in flats(setup, "tshirt") + flats(setup, "dress"):
+    for f in flats(setup, "dress"):       # princess lines, two on the front and two on the back
+        assert len(f.panel("front").details) == 2 and len(f.panel("back").details) == 2
+    for f in flats(setup, "tshirt") + flats(setup, "sweater"):
         assert not any(p.details for p in f.panels)
 
 
