@@ -835,3 +835,63 @@ models:
   type: leggings
   fabric: cotton_jersey
   params: {inseam: 0.842, waist_ease_cm: 1.206, hip_ease_cm: 2.91, drop_cm: 1.004, hem_ease_cm: 4.067}
+- id: hoodie-000
+  type: hoodie
+  fabric: cotton_jersey
+  params: {length: 0.765, chest_ease_cm: 19.877, armhole_drop_cm: 8.777, shoulder_drop_cm: 3.758, neck_ease_cm: 4.142, neck_depth_cm: 8.075, sleeve_length: 0.894, sleeve_ease_cm: 16.696, cuff_ease_cm: 6.399,
+    hood_cm: 21.812, hood_flare_cm: 5.172}
+- id: hoodie-001
+  type: hoodie
+  fabric: fleece
+  params: {length: 0.922, chest_ease_cm: 18.678, armhole_drop_cm: 8.509, shoulder_drop_cm: 1.154, neck_ease_cm: 3.272, neck_depth_cm: 6.293, sleeve_length: 0.905, sleeve_ease_cm: 17.276, cuff_ease_cm: 7.638,
+    hood_cm: 18.617, hood_flare_cm: 4.656}
+- id: hoodie-002
+  type: hoodie
+  fabric: fleece
+  params: {length: 1.062, chest_ease_cm: 22.949, armhole_drop_cm: 6.677, shoulder_drop_cm: 1.21, neck_ease_cm: 3.604, neck_depth_cm: 5.502, sleeve_length: 0.854, sleeve_ease_cm: 16.967, cuff_ease_cm: 4.245,
+    hood_cm: 20.434, hood_flare_cm: 4.858}
+- id: hoodie-003
+  type: hoodie
+  fabric: fleece
+  params: {length: 0.625, chest_ease_cm: 18.506, armhole_drop_cm: 6.316, shoulder_drop_cm: 2.583, neck_ease_cm: 4.411, neck_depth_cm: 8.891, sleeve_length: 0.902, sleeve_ease_cm: 14.014, cuff_ease_cm: 7.536,
+    hood_cm: 20.171, hood_flare_cm: 5.616}
+- id: hoodie-004
+  type: hoodie
+  fabric: fleece
+  params: {length: 0.976, chest_ease_cm: 17.705, armhole_drop_cm: 6.124, shoulder_drop_cm: 1.197, neck_ease_cm: 2.531, neck_depth_cm: 8.373, sleeve_length: 0.943, sleeve_ease_cm: 14.417, cuff_ease_cm: 4.272,
+    hood_cm: 16.396, hood_flare_cm: 6.96}
+- id: hoodie-005
+  type: hoodie
+  fabric: cotton_jersey
+  params: {length: 0.797, chest_ease_cm: 20.185, armhole_drop_cm: 7.431, shoulder_drop_cm: 2.113, neck_ease_cm: 4.007, neck_depth_cm: 6.351, sleeve_length: 0.944, sleeve_ease_cm: 14.621, cuff_ease_cm: 7.024,
+    hood_cm: 20.613, hood_flare_cm: 6.246}
+- id: hoodie-006
+  type: hoodie
+  fabric: cotton_jersey
+  params: {length: 0.832, chest_ease_cm: 20.991, armhole_drop_cm: 6.638, shoulder_drop_cm: 1.384, neck_ease_cm: 3.708, neck_depth_cm: 6.078, sleeve_length: 0.949, sleeve_ease_cm: 13.302, cuff_ease_cm: 4.758,
+    hood_cm: 18.997, hood_flare_cm: 4.654}
+- id: hoodie-007
+  type: hoodie
+  fabric: fleece
+  params: {length: 0.837, chest_ease_cm: 22.032, armhole_drop_cm: 7.171, shoulder_drop_cm: 1.668, neck_ease_cm: 2.668, neck_depth_cm: 5.56, sleeve_length: 0.89, sleeve_ease_cm: 14.158, cuff_ease_cm: 4.192,
+    hood_cm: 23.482, hood_flare_cm: 6.814}
+- id: hoodie-008
+  type: hoodie
+  fabric: cotton_jersey
+  params: {length: 0.741, chest_ease_cm: 21.594, armhole_drop_cm: 7.582, shoulder_drop_cm: 3.612, neck_ease_cm: 3.152, neck_depth_cm: 7.912, sleeve_length: 0.915, sleeve_ease_cm: 16.989, cuff_ease_cm: 7.529,
+    hood_cm: 22.272, hood_flare_cm: 3.714}
+- id: hoodie-009
+  type: hoodie
+  fabric: cotton_jersey
+  params: {length: 0.796, chest_ease_cm: 20.16, armhole_drop_cm: 6.734, shoulder_drop_cm: 1.863, neck_ease_cm: 2.746, neck_depth_cm: 5.639, sleeve_length: 0.892, sleeve_ease_cm: 17.111, cuff_ease_cm: 6.324,
+    hood_cm: 17.956, hood_flare_cm: 3.706}
+- id: hoodie-010
+  type: hoodie
+  fabric: fleece
+  params: {length: 0.905, chest_ease_cm: 22.509, armhole_drop_cm: 8.081, shoulder_drop_cm: 2.188, neck_ease_cm: 4.468, neck_depth_cm: 7.041, sleeve_length: 0.877, sleeve_ease_cm: 15.072, cuff_ease_cm: 6.124,
+    hood_cm: 21.82, hood_flare_cm: 6.887}
+- id: hoodie-011
+  type: hoodie
+  fabric: fleece
+  params: {length: 0.726, chest_ease_cm: 18.099, armhole_drop_cm: 7.685, shoulder_drop_cm: 1.513, neck_ease_cm: 3.578, neck_depth_cm: 5.943, sleeve_length: 0.869, sleeve_ease_cm: 15.869, cuff_ease_cm: 7.223,
+    hood_cm: 21.153, hood_flare_cm: 6.86}

@@ -158,6 +158,8 @@ def _top_details(panel: Panel, flat: GarmentFlat, m: BodyMeasurements, model_id:
         x0, x1 = _row_extent(out, top - h / 2)
         for cx in ((0.5 * x0, 0.5 * x1) if closed_front else (0.5 * (x0 + x1),)):
             lines.append(_rect(cx, top, w, h))
+    if gtype == "hoodie" and closed_front:
+        lines.append(_kangaroo(out))
     if gtype in PRINCESS_TYPES:
         lines += _princess(panel, out, chest)
     if gtype == "blazer" and on_left and not closed_front:
@@ -165,6 +167,18 @@ def _top_details(panel: Panel, flat: GarmentFlat, m: BodyMeasurements, model_id:
         x0, x1 = _row_extent(out, chest - 5.0)
         lines.append(_rect(0.5 * (x0 + x1), chest - 4.0, 9.0, 2.2))
     return lines
+
+
+def _kangaroo(out: np.ndarray) -> np.ndarray:
+    """A hoodie's kangaroo pocket: across the belly above the hem band, its hand openings slanted."""
+    b = out[:, 1].min() + 7.0
+    h = 20.0
+    x0, x1 = _row_extent(out, b)
+    w = 0.62 * (x1 - x0)
+    c = 0.5 * (x0 + x1)
+    pts = [(c - w / 2, b), (c + w / 2, b), (c + w / 2, b + 0.55 * h), (c + 0.28 * w, b + h),
+           (c - 0.28 * w, b + h), (c - w / 2, b + 0.55 * h), (c - w / 2, b)]
+    return np.asarray(pts)
 
 
 def _princess(panel: Panel, out: np.ndarray, chest: float) -> list[np.ndarray]:

@@ -15,6 +15,7 @@ from cloth_render.garments.templates import (
     cardigan,
     coat,
     dress,
+    hoodie,
     jacket,
     jeans,
     leggings,
@@ -29,11 +30,11 @@ from cloth_render.garments.templates import (
     tshirt,
 )
 
-# The first eight in their original order: `garments manifest` draws models type by type from
-# one seeded stream, so appending keeps every earlier model's parameters.
+# Types in the order they were added: `garments manifest` draws models type by type from one
+# seeded stream, so a new type goes at the end and every earlier model keeps its parameters.
 TEMPLATES: dict[str, ModuleType] = {m.GARMENT_TYPE: m for m in (
     tshirt, shirt, sweater, jacket, dress, skirt, trousers, shorts,
-    tank, blazer, coat, cardigan, long_dress, maxi_skirt, jeans, leggings)}
+    tank, blazer, coat, cardigan, long_dress, maxi_skirt, jeans, leggings, hoodie)}
 
 
 def get_template(garment_type: str) -> ModuleType:

@@ -22,7 +22,7 @@ from cloth_render.garments.templates import TEMPLATES  # noqa: E402
 
 pytestmark = [pytest.mark.blender, pytest.mark.slow]
 ROOT = Path(__file__).resolve().parents[3]
-NEW_TYPES = ("tank", "blazer", "coat", "cardigan", "long_dress", "maxi_skirt", "jeans", "leggings")
+NEW_TYPES = ("tank", "blazer", "coat", "cardigan", "long_dress", "maxi_skirt", "jeans", "leggings", "hoodie")
 
 
 @pytest.fixture(scope="module")
