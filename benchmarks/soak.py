@@ -11,9 +11,12 @@ Blender's per-frame EXR folders via $CLOTH_RENDER_FRAME_DIR; the least of five l
 apart, so the frame in flight does not count). Staging (finished samples of the shard in
 flight) is reported beside them. At the end `validate` checks the whole output.
 
-Verdict, each quantity at sample 100 against the highest after it:
-- process RSS and fds as levels, the median of 5 consecutive shards (one drape's scene is bigger
-  than another's, so single readings swing; a leak lifts every level): flat within 10 %;
+Verdict, each quantity in the first BLOCK samples (up to sample 100) against every later block:
+- process RSS and fds by their floor and peak per block (least and highest reading): readings swing
+  between the phases of a render loop (scene built, rendering, writing: 740 / 815 / 1100 MiB at
+  smoke) in proportions that vary with timing, so a median of a few readings jumps between phases;
+  a leak lifts the floor, a growing scene or buffer the peak: both flat within 10 % (descriptors:
+  the floor, since a leaked one stays open while a shard being written holds one or two for a moment);
 - temporary files: flat within 10 % or 16 MiB (the drape being simulated keeps its body point
   cache there, ~4 MiB at smoke settings), and at most 1 MiB left behind once the run ends;
 - one worker process throughout (never replaced), and validate: 0 problems.
@@ -41,7 +44,7 @@ FLAT = 0.10
 # few drapes (a point cache per drape), so "flat" for them is within 10 % or TEMP_SLACK.
 TEMP_SLACK = 16 * 2 ** 20
 BASE_AT = 100
-WINDOW = 5          # rows (shards) per level: 20 samples at the smoke shard size
+BLOCK = BASE_AT     # samples per block of the verdict: the first block ends at sample BASE_AT
 
 
 def children(pid: int) -> list[int]:
@@ -157,34 +160,42 @@ def soak(args, base: Path) -> list[dict]:
     return rows
 
 
-def levels(vals: list[float]) -> list[float]:
-    """Median of each run of WINDOW consecutive rows: one drape's scene is larger than another's and a
-    shard may end mid scene-build, so single readings swing (800-1160 MiB at smoke); a leak lifts them all."""
-    return [statistics.median(vals[max(0, i - WINDOW + 1):i + 1]) for i in range(len(vals))]
+def blocks(seen: list[tuple[int, float]]) -> list[tuple[int, float, float]]:
+    """(last sample, floor, peak) of the readings of each BLOCK samples."""
+    out: dict[int, list[float]] = {}
+    for n, v in seen:
+        out.setdefault(max(0, n - 1) // BLOCK, []).append(v)
+    return [(min((k + 1) * BLOCK, seen[-1][0]), min(v), max(v)) for k, v in sorted(out.items())]
 
 
 def verdict(rows: list[dict]) -> tuple[list[str], bool]:
-    """Lines comparing sample BASE_AT with what comes after it, and whether all are flat."""
+    """Lines comparing the first block (to sample BASE_AT) with every block after it, and whether all are flat."""
     live = [r for r in rows if r["worker_pid"]]
     lines, ok = [], True
     for key, unit in (("worker_rss_mb", "MiB"), ("worker_fds", "fds"), ("side_rss_mb", "MiB"), ("side_fds", "fds"),
                       ("coordinator_rss_mb", "MiB"), ("coordinator_fds", "fds"), ("temp_bytes", "bytes")):
         seen = [(r["samples"], r[key]) for r in live if r[key] == r[key] and r[key] >= 0]   # process alive
-        i0 = next((i for i, (n, _) in enumerate(seen) if n >= BASE_AT), None)
-        if i0 is None or i0 + 1 >= len(seen):
+        b = blocks(seen) if seen else []
+        if len(b) < 2:
             lines.append(f"{key}: no readings after sample {BASE_AT}: run with a larger --n")
             ok = False
             continue
-        vals = [v for _, v in seen]
-        lv = vals if key == "temp_bytes" else levels(vals)   # temp: what stays is measured already
-        base, hi = lv[i0], max(lv[i0 + 1:])
-        slack = max(FLAT * base, TEMP_SLACK if key == "temp_bytes" else 0)
-        flat = hi <= base + slack
+        (n0, floor0, peak0), after = b[0], b[1:]
+        floor1, peak1 = max(x[1] for x in after), max(x[2] for x in after)
+        if key == "temp_bytes":   # what stays between drapes: the floor, within 10 % or TEMP_SLACK
+            flat = floor1 <= floor0 + max(FLAT * floor0, TEMP_SLACK)
+        elif key.endswith("_fds"):  # a leaked descriptor stays open: the floor; a write in flight lifts a peak
+            flat = floor1 <= (1 + FLAT) * floor0
+        else:
+            flat = floor1 <= (1 + FLAT) * floor0 and peak1 <= (1 + FLAT) * peak0
         ok &= flat
-        rel = f"{100 * (hi - base) / base:+.1f} %" if base else "n/a"
-        raw = f"; single readings after: {min(vals[i0 + 1:]):.0f}-{max(vals[i0 + 1:]):.0f}" if lv is not vals else ""
-        lines.append(f"{key:19s} at sample {seen[i0][0]}: {base:10.1f} {unit}; highest after: {hi:10.1f} "
-                     f"({rel}){raw}  {'flat' if flat else 'GROWS'}")
+
+        def rel(a: float, b: float) -> str:
+            return f"{100 * (b - a) / a:+.1f} %" if a else "n/a"
+
+        lines.append(f"{key:19s} samples 1-{n0}: floor {floor0:.1f}, peak {peak0:.1f} {unit}; highest of the "
+                     f"{len(after)} later blocks: floor {floor1:.1f} ({rel(floor0, floor1)}), peak {peak1:.1f} "
+                     f"({rel(peak0, peak1)})  {'flat' if flat else 'GROWS'}")
     pids = {r["worker_pid"] for r in rows if r["worker_pid"]}
     lines.append(f"worker processes seen: {len(pids)} (1 = never replaced)")
     left = rows[-1] if rows[-1].get("after_exit") else None
@@ -201,18 +212,23 @@ def main() -> int:
     ap.add_argument("--dir", type=Path, default=None, help="work directory (default: a temporary one, removed)")
     ap.add_argument("--json", type=Path, default=None, help="write every row and the verdict here")
     ap.add_argument("--poll-s", type=float, default=1.0)
+    ap.add_argument("--from-json", type=Path, default=None,
+                    help="no run: the verdict again from a --json of an earlier run (and validate its --dir)")
     args = ap.parse_args()
     with tempfile.TemporaryDirectory(prefix="cloth_soak_") as d:
         base = args.dir or Path(d)
         t0 = time.monotonic()
-        rows = soak(args, base)
+        rows = json.loads(args.from_json.read_text())["rows"] if args.from_json else soak(args, base)
         from cloth_render.dataset import validate
 
         problems, stats = validate.validate(base / "out", progress=False)
         lines, flat = verdict(rows)
         lines.append(f"validate: {stats.get('samples', 0)} samples in {stats.get('shards', 0)} shards, "
                      f"{len(problems)} problem(s)")
-        lines.append(f"wall time {time.monotonic() - t0:.0f} s for {args.n} samples")
+        if args.from_json:   # the run's own wall time
+            lines += [x for x in json.loads(args.from_json.read_text())["verdict"] if x.startswith("wall time")]
+        else:
+            lines.append(f"wall time {time.monotonic() - t0:.0f} s for {args.n} samples")
         print("\n".join(lines))
         if args.json:
             args.json.write_text(json.dumps({"n": args.n, "rows": rows, "verdict": lines,
