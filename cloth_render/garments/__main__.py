@@ -131,13 +131,17 @@ def cmd_rates(a) -> int:
     from cloth_render.garments import rates
     from cloth_render.garments.catalogue import load_catalogue
 
+    if a.summarize:   # a (partial) rows log -> the table, no Blender
+        report = rates.summarize(list(rates.read_log(Path(a.summarize)).values()))
+        print(rates.table(report))
+        if a.out:
+            rates.write(report, Path(a.out))
+        return 0
     cat = load_catalogue(a.manifest, a.fabrics)
     s, n_frames = _rate_settings(a)
     draws = rates.plan(cat, a.types or cat.types, a.per_type, a.outfits, a.seed)
     rows_log = Path(a.out).with_suffix(".rows.jsonl") if a.out else None
-    if rows_log is not None and rows_log.exists():
-        rows_log.unlink()   # a rerun re-reads finished drapes from the cache
-    report = rates.run(draws, s, n_frames, a.workers, rows_log)
+    report = rates.run(draws, s, n_frames, a.workers, rows_log, Path(a.resume) if a.resume else None)
     for t, r in sorted(report.items()):
         for f in r["failures"]:
             print(f"{t}: {f}")
@@ -196,7 +200,13 @@ def main(argv=None) -> int:
                                                  "YAML's drape section (e.g. pipelines/smoke.yaml)")
     rt.add_argument("--cache-dir", default=".cache/drapes")
     rt.add_argument("--seed", type=int, default=0)
-    rt.add_argument("--out", default="", help="JSON report path (a Markdown table is written beside it)")
+    rt.add_argument("--out", default="", help="JSON report path (a Markdown table is written beside it, "
+                    "and OUT.rows.jsonl: one row per finished drape, which a rerun resumes from)")
+    rt.add_argument("--resume", default="", metavar="ROWS_LOG",
+                    help="reuse the rows of this log (e.g. a committed one from another machine) whose drape "
+                    "key matches a draw; default: OUT.rows.jsonl")
+    rt.add_argument("--summarize", default="", metavar="ROWS_LOG",
+                    help="print the table of a (partial) rows log and exit (writes --out if given)")
     rt.set_defaults(fn=cmd_rates)
 
     a = p.parse_args(argv)

@@ -60,7 +60,11 @@ DRAPE_VERSION = 3  # bump when the simulation recipe changes what a key produces
 def _code_hash() -> str:
     """Hash of the code that turns a spec into cloth: a template edit must not hit old drapes."""
     here = Path(__file__).resolve().parent  # cloth_render/garments, this file included
-    files = sorted(here.rglob("*.py")) + [here.parent / "blender" / "cloth.py"]
+    # the tools that only read or report drapes make no cloth: editing them keeps the cache and
+    # a rates log (keyed by drape key) valid
+    tools = {"__main__.py", "rates.py", "preview.py"}
+    files = sorted(f for f in here.rglob("*.py") if not (f.parent == here and f.name in tools))
+    files.append(here.parent / "blender" / "cloth.py")
     h = hashlib.sha256()
     for f in files:
         h.update(f.read_bytes())

@@ -4,7 +4,10 @@ Draws are made up front in this process from one seeded stream (a type's model, 
 pose repaired or redrawn until the body does not pass through itself, as the generator
 draws them), so a run's draws do not depend on how many processes drape them. Drapes go to
 `workers` processes (a drape is one Blender cloth run on one core) and to the drape cache,
-so an interrupted run resumes: finished draws are cache hits.
+so an interrupted run resumes: finished draws are cache hits.  The rows log resumes too, on
+any machine: a row holds its draw's drape key (code, settings, outfit, body frames, seed), so
+a committed log of an earlier run at the same code is reused row by row without the cache.
+Drapes are handed out round-robin over types, so a partial log covers every type evenly.
 """
 
 from __future__ import annotations
@@ -55,19 +58,50 @@ def plan(cat, types: list[str], per_type: int, outfits: int, seed: int) -> list[
     return draws
 
 
-def drape_one(d: Draw, s: DrapeSection, n_frames: int) -> dict:
+def drape_one(d: Draw, s: DrapeSection, n_frames: int, logged: dict | None = None) -> dict:
+    """Drape one draw -> its row; a row of `logged` (drape key -> row) with this draw's key is
+    returned as it is (marked reused) instead."""
     from cloth_render.avatars import get_model
-    from cloth_render.garments.drape import drape
+    from cloth_render.garments.drape import drape, drape_key
 
     model = get_model()
     frames = model.transition(d.body, d.pose, n_frames)
+    key = drape_key(d.outfit, frames, model.faces, s, d.seed)
+    if logged and key in logged:
+        return {**logged[key], "reused": True}
     t0 = time.perf_counter()
     res = drape(d.outfit, frames, model.faces, s, seed=d.seed)
-    return {"name": d.name, "passed": bool(res.gates.passed), "seconds": round(time.perf_counter() - t0, 1),
-            "cached": res.cached, "attempts": res.gates.attempts,
+    return {"name": d.name, "key": key, "models": "+".join(g.model_id for g in d.outfit.garments),
+            "pose": d.pose.name, "passed": bool(res.gates.passed),
+            "seconds": round(time.perf_counter() - t0, 1), "cached": res.cached, "attempts": res.gates.attempts,
             "vertices": int(sum(len(g.vertices) for g in res.garments)),
             "failure": "" if res.gates.passed else
             f"{'+'.join(g.model_id for g in d.outfit.garments)} pose {d.pose.name}: {res.gates.reason}"}
+
+
+def read_log(path: Path) -> dict[str, dict]:
+    """drape key -> row of a rows log (rows of older logs without a key are skipped; a torn
+    last line of a killed run is ignored)."""
+    out = {}
+    if path is None or not Path(path).is_file():
+        return out
+    for line in Path(path).read_text().splitlines():
+        try:
+            r = json.loads(line)
+        except json.JSONDecodeError:
+            continue
+        if isinstance(r, dict) and r.get("key"):
+            out[r["key"]] = r
+    return out
+
+
+def round_robin(draws: list[Draw]) -> list[int]:
+    """Indices of `draws` taking one of each name in turn (the plan is type after type)."""
+    by_name: dict[str, list[int]] = {}
+    for i, d in enumerate(draws):
+        by_name.setdefault(d.name, []).append(i)
+    queues = list(by_name.values())
+    return [q[k] for k in range(max(map(len, queues), default=0)) for q in queues if k < len(q)]
 
 
 def _without_blender_script_paths() -> None:
@@ -77,32 +111,47 @@ def _without_blender_script_paths() -> None:
     sys.path[:] = [p for p in sys.path if not (f"{os.sep}bpy{os.sep}" in p and f"{os.sep}scripts" in p)]
 
 
-def run(draws: list[Draw], s: DrapeSection, n_frames: int, workers: int = 1, rows_log: Path | None = None) -> dict:
-    """Drape every draw; `rows_log` gets one JSON line per finished drape (a partial report)."""
+def run(draws: list[Draw], s: DrapeSection, n_frames: int, workers: int = 1, rows_log: Path | None = None,
+        resume: Path | None = None) -> dict:
+    """Drape every draw; `rows_log` gets one JSON line per finished drape (a partial report,
+    rewritten from the start); rows of `resume` (a rows log, by default `rows_log` itself) whose
+    drape key matches a draw are taken from it instead of draped again."""
+    logged = read_log(resume if resume is not None else rows_log)
     rows = []
+    if rows_log is not None:
+        Path(rows_log).parent.mkdir(parents=True, exist_ok=True)
+        tmp = Path(rows_log).with_suffix(".tmp")
+        tmp.write_text("")
+        tmp.replace(rows_log)   # the old log's rows are in `logged`: nothing is lost if we die here
 
     def done(r: dict) -> None:
         rows.append(r)
         if rows_log is not None:
             with open(rows_log, "a") as f:
-                f.write(json.dumps(r) + "\n")
+                f.write(json.dumps({k: v for k, v in r.items() if k != "reused"}) + "\n")
 
+    order = [draws[i] for i in round_robin(draws)]
     if workers <= 1:
-        for d in tqdm(draws, desc="drapes"):
-            done(drape_one(d, s, n_frames))
+        for d in tqdm(order, desc="drapes"):
+            done(drape_one(d, s, n_frames, logged))
     else:
         # spawn: a worker must not inherit a parent that has Blender or OpenMP state
         with ProcessPoolExecutor(workers, mp_context=get_context("spawn"),
                                  initializer=_without_blender_script_paths) as pool:
-            futs = [pool.submit(drape_one, d, s, n_frames) for d in draws]
+            futs = [pool.submit(drape_one, d, s, n_frames, logged) for d in order]
             for f in tqdm(as_completed(futs), total=len(futs), desc="drapes"):
                 done(f.result())
+    return summarize(rows)
+
+
+def summarize(rows: list[dict]) -> dict:
+    """Rows (of a run or a rows log) -> {name: n, passed, seconds, vertices, failures}."""
     report: dict[str, dict] = {}
     for r in rows:
         e = report.setdefault(r["name"], {"n": 0, "passed": 0, "seconds": [], "vertices": [], "failures": []})
         e["n"] += 1
         e["passed"] += int(r["passed"])
-        if not r["cached"]:   # a cache hit took no simulation time
+        if not r["cached"]:   # a cache hit took no simulation time (a reused row kept its own)
             e["seconds"].append(r["seconds"])
         e["vertices"].append(r["vertices"])
         if r["failure"]:

@@ -1,5 +1,7 @@
-"""`garments rates` (garments/rates.py): draws fixed up front, parallel = serial, resumable by cache."""
+"""`garments rates` (garments/rates.py): draws fixed up front, parallel = serial, resumable by
+cache and by a rows log (on another machine)."""
 
+import json
 from dataclasses import replace
 from pathlib import Path
 
@@ -20,6 +22,29 @@ def test_plan_is_one_seeded_stream_of_the_asked_types():
     outfits = rates.plan(cat, [], 0, 3, seed=3)
     assert len(outfits) == 3 and all(d.name == "+".join(g.garment_type for g in d.outfit.garments)
                                      for d in outfits)
+
+
+def test_drapes_are_handed_out_round_robin_over_types():
+    cat = load_catalogue()
+    draws = rates.plan(cat, ["skirt", "tank", "coat"], 3, 0, seed=3)
+    order = rates.round_robin(draws)
+    assert sorted(order) == list(range(9))
+    assert [draws[i].name for i in order[:3]] == ["skirt", "tank", "coat"]
+    assert [draws[i].name for i in order] == ["skirt", "tank", "coat"] * 3
+    assert rates.round_robin(draws[:4]) == [0, 3, 1, 2]   # uneven counts: every index once
+
+
+def test_rows_log_is_read_by_key_skipping_old_and_torn_rows(tmp_path):
+    row = {"name": "skirt", "key": "k1", "passed": True, "seconds": 9.0, "cached": False, "vertices": 900,
+           "failure": ""}
+    log = tmp_path / "r.rows.jsonl"
+    log.write_text(json.dumps(row) + "\n" + json.dumps({**row, "key": ""}) + "\n"
+                   + json.dumps({**row, "key": "k2", "passed": False, "failure": "seam"}) + "\n" + '{"name": "sk')
+    logged = rates.read_log(log)
+    assert set(logged) == {"k1", "k2"}
+    report = rates.summarize(list(logged.values()))
+    assert report["skirt"]["n"] == 2 and report["skirt"]["passed"] == 1 and report["skirt"]["failures"] == ["seam"]
+    assert rates.read_log(tmp_path / "missing.jsonl") == {}
 
 
 def test_table_counts_rates_and_marks_cached_rows():
@@ -44,5 +69,12 @@ def test_two_workers_give_the_serial_result_and_a_rerun_is_all_cache_hits(tmp_pa
     assert serial["skirt"]["n"] == parallel["skirt"]["n"] == 2
     assert serial["skirt"]["passed"] == parallel["skirt"]["passed"]
     assert sorted(serial["skirt"]["vertices"]) == sorted(parallel["skirt"]["vertices"])
-    again = rates.run(draws, replace(s, cache_dir=tmp_path / "a"), 6, workers=1)
+    again = rates.run(draws, replace(s, cache_dir=tmp_path / "a"), 6, workers=1, rows_log=tmp_path / "r.rows.jsonl")
     assert again["skirt"]["seconds"] == [] and again["skirt"]["passed"] == serial["skirt"]["passed"]
+    # another machine: no cache, the committed rows log -> every row reused, nothing draped
+    moved = tmp_path / "committed.rows.jsonl"
+    (tmp_path / "r.rows.jsonl").rename(moved)
+    resumed = rates.run(draws, replace(s, cache_dir=tmp_path / "c"), 6, workers=1,
+                        rows_log=tmp_path / "new.rows.jsonl", resume=moved)
+    assert resumed == again and not (tmp_path / "c").exists()
+    assert len(rates.read_log(tmp_path / "new.rows.jsonl")) == 2
