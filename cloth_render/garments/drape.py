@@ -30,8 +30,10 @@ import hashlib
 import io
 import json
 import os
+import re
 import time
 from dataclasses import dataclass, field, replace
+from functools import lru_cache
 from pathlib import Path
 
 import numpy as np
@@ -57,21 +59,51 @@ from cloth_render.scene.normals import vertex_normals
 DRAPE_VERSION = 3  # bump when the simulation recipe changes what a key produces
 
 
-def _code_hash() -> str:
-    """Hash of the code that turns a spec into cloth: a template edit must not hit old drapes."""
-    here = Path(__file__).resolve().parent  # cloth_render/garments, this file included
-    # the tools that only read or report drapes make no cloth: editing them keeps the cache and
-    # a rates log (keyed by drape key) valid
-    tools = {"__main__.py", "rates.py", "preview.py"}
-    files = sorted(f for f in here.rglob("*.py") if not (f.parent == here and f.name in tools))
-    files.append(here.parent / "blender" / "cloth.py")
+def _hash_files(files) -> str:
     h = hashlib.sha256()
     for f in files:
         h.update(f.read_bytes())
     return h.hexdigest()[:16]
 
 
-CODE_HASH = _code_hash()
+_HERE = Path(__file__).resolve().parent  # cloth_render/garments, this file included
+_TEMPLATES = _HERE / "templates"
+
+
+def _core_files() -> list[Path]:
+    """The code every drape runs: garments/ without its per-type templates and without the
+    tools that only read or report drapes (editing those keeps the cache and a rates log,
+    keyed by drape key, valid), plus the Blender cloth call."""
+    tools = {"__main__.py", "rates.py", "preview.py"}
+    files = sorted(f for f in _HERE.rglob("*.py") if f.parent == _HERE and f.name not in tools)
+    return files + [_TEMPLATES / "__init__.py", _HERE.parent / "blender" / "cloth.py"]
+
+
+def _template_files(garment_type: str) -> list[Path]:
+    """A type's template module and the templates it imports (bodice, trousers, ...), by reading
+    its import lines: editing one template re-drapes only the types built from it."""
+    todo, seen = [_TEMPLATES / f"{garment_type}.py"], set()
+    while todo:
+        f = todo.pop()
+        if f in seen or not f.is_file():   # an external garment has no template
+            continue
+        seen.add(f)
+        for m in re.finditer(r"^from cloth_render\.garments\.templates(?:\.(\w+))? import \(?([\w,\s]*)",
+                             f.read_text(), re.M):
+            names = [m.group(1)] if m.group(1) else [n for n in re.split(r"[,\s]+", m.group(2)) if n]
+            todo += [_TEMPLATES / f"{n}.py" for n in names]
+    return sorted(seen)
+
+
+CORE_HASH = _hash_files(_core_files())
+
+
+@lru_cache(maxsize=None)
+def code_hash(garment_types: tuple[str, ...]) -> str:
+    """Hash of the code that turns these types' specs into cloth: a template edit must not hit
+    old drapes of its types, and need not throw away the others'."""
+    files = sorted({f for t in garment_types for f in _template_files(t)})
+    return CORE_HASH + _hash_files(files)
 
 
 def thresholds(s: DrapeSection) -> GateThresholds:
@@ -111,7 +143,7 @@ class DrapeResult:
 def drape_key(outfit: OutfitSpec, body_frames: np.ndarray, body_faces: np.ndarray,
               settings: DrapeSection, seed: int) -> str:
     h = hashlib.sha256()
-    h.update(json.dumps({"version": DRAPE_VERSION, "code": CODE_HASH, "outfit": outfit.to_dict(),
+    h.update(json.dumps({"version": DRAPE_VERSION, "code": code_hash(tuple(sorted({g.garment_type for g in outfit.garments}))), "outfit": outfit.to_dict(),
                          "sim": sim_settings(settings), "seed": int(seed)}, sort_keys=True).encode())
     h.update(np.ascontiguousarray(body_frames, np.float32).tobytes())
     h.update(np.ascontiguousarray(body_faces, np.int32).tobytes())

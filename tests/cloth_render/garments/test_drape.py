@@ -81,6 +81,30 @@ def test_key_changes_with_every_input(body):
     assert drape_key(SKIRT, frames, faces, DrapeSection(cache_dir=Path("/elsewhere")), 0) == k
 
 
+def test_key_covers_the_outfits_templates_and_no_other(body, monkeypatch):
+    """A template edit re-drapes its types (and those built on it), not the rest of the wardrobe."""
+    frames, faces = body
+    s = DrapeSection()
+    assert [f.name for f in drape_mod._template_files("maxi_skirt")] == ["maxi_skirt.py", "skirt.py"]
+    assert [f.name for f in drape_mod._template_files("hoodie")] == ["bodice.py", "hoodie.py"]
+    assert drape_mod._template_files("no-such-type") == []
+    real = drape_mod._hash_files
+
+    def key_after_editing(name):
+        # pretend `name` was edited: any set of files holding it hashes differently
+        monkeypatch.setattr(drape_mod, "_hash_files", lambda fs: real(fs) + str(any(f.name == name for f in fs)))
+        monkeypatch.setattr(drape_mod, "CORE_HASH", drape_mod._hash_files(drape_mod._core_files()))
+        drape_mod.code_hash.cache_clear()
+        return drape_key(SKIRT, frames, faces, s, 0)
+
+    k = key_after_editing("nothing.py")
+    assert key_after_editing("bodice.py") == k and key_after_editing("rates.py") == k
+    assert key_after_editing("skirt.py") != k and key_after_editing("gates.py") != k
+    assert key_after_editing("cloth.py") != k   # the Blender call
+    monkeypatch.undo()
+    drape_mod.code_hash.cache_clear()
+
+
 def test_an_outfit_that_cannot_be_built_is_dropped_with_its_reason(body, tmp_path, monkeypatch):
     frames, faces = body
     monkeypatch.setattr(drape_mod, "simulate_cloth", lambda job: pytest.fail("must not simulate"))
