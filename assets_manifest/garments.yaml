@@ -694,51 +694,51 @@ models:
 - id: maxi_skirt-000
   type: maxi_skirt
   fabric: cotton_jersey
-  params: {length: 0.908, waist_ease_cm: 4.512, hip_ease_cm: 10.383, flare: 0.528, drop_cm: 5.409}
+  params: {length: 0.908, waist_ease_cm: 2.675, hip_ease_cm: 10.383, flare: 0.528, drop_cm: 2.254}
 - id: maxi_skirt-001
   type: maxi_skirt
   fabric: linen
-  params: {length: 0.87, waist_ease_cm: 4.85, hip_ease_cm: 9.663, flare: 0.662, drop_cm: 1.543}
+  params: {length: 0.87, waist_ease_cm: 2.9, hip_ease_cm: 9.663, flare: 0.662, drop_cm: 0.643}
 - id: maxi_skirt-002
   type: maxi_skirt
   fabric: silk
-  params: {length: 0.945, waist_ease_cm: 3.462, hip_ease_cm: 10.665, flare: 0.83, drop_cm: 2.661}
+  params: {length: 0.945, waist_ease_cm: 1.974, hip_ease_cm: 10.665, flare: 0.83, drop_cm: 1.109}
 - id: maxi_skirt-003
   type: maxi_skirt
   fabric: linen
-  params: {length: 0.918, waist_ease_cm: 4.448, hip_ease_cm: 6.82, flare: 0.765, drop_cm: 4.597}
+  params: {length: 0.918, waist_ease_cm: 2.632, hip_ease_cm: 6.82, flare: 0.765, drop_cm: 1.915}
 - id: maxi_skirt-004
   type: maxi_skirt
   fabric: cotton_poplin
-  params: {length: 0.922, waist_ease_cm: 2.013, hip_ease_cm: 6.29, flare: 0.5, drop_cm: 2.58}
+  params: {length: 0.922, waist_ease_cm: 1.009, hip_ease_cm: 6.29, flare: 0.5, drop_cm: 1.075}
 - id: maxi_skirt-005
   type: maxi_skirt
   fabric: cotton_jersey
-  params: {length: 0.918, waist_ease_cm: 2.712, hip_ease_cm: 9.09, flare: 0.892, drop_cm: 5.423}
+  params: {length: 0.918, waist_ease_cm: 1.475, hip_ease_cm: 9.09, flare: 0.892, drop_cm: 2.26}
 - id: maxi_skirt-006
   type: maxi_skirt
   fabric: cotton_jersey
-  params: {length: 0.835, waist_ease_cm: 3.871, hip_ease_cm: 9.907, flare: 0.57, drop_cm: 5.117}
+  params: {length: 0.835, waist_ease_cm: 2.247, hip_ease_cm: 9.907, flare: 0.57, drop_cm: 2.132}
 - id: maxi_skirt-007
   type: maxi_skirt
   fabric: cotton_poplin
-  params: {length: 0.876, waist_ease_cm: 2.572, hip_ease_cm: 8.834, flare: 0.538, drop_cm: 4.029}
+  params: {length: 0.876, waist_ease_cm: 1.382, hip_ease_cm: 8.834, flare: 0.538, drop_cm: 1.679}
 - id: maxi_skirt-008
   type: maxi_skirt
   fabric: silk
-  params: {length: 0.899, waist_ease_cm: 2.581, hip_ease_cm: 9.342, flare: 0.711, drop_cm: 3.351}
+  params: {length: 0.899, waist_ease_cm: 1.388, hip_ease_cm: 9.342, flare: 0.711, drop_cm: 1.396}
 - id: maxi_skirt-009
   type: maxi_skirt
   fabric: linen
-  params: {length: 0.807, waist_ease_cm: 2.726, hip_ease_cm: 7.733, flare: 0.378, drop_cm: 2.942}
+  params: {length: 0.807, waist_ease_cm: 1.484, hip_ease_cm: 7.733, flare: 0.378, drop_cm: 1.226}
 - id: maxi_skirt-010
   type: maxi_skirt
   fabric: cotton_jersey
-  params: {length: 0.86, waist_ease_cm: 4.252, hip_ease_cm: 10.399, flare: 0.704, drop_cm: 5.41}
+  params: {length: 0.86, waist_ease_cm: 2.501, hip_ease_cm: 10.399, flare: 0.704, drop_cm: 2.254}
 - id: maxi_skirt-011
   type: maxi_skirt
   fabric: chiffon
-  params: {length: 0.874, waist_ease_cm: 3.373, hip_ease_cm: 7.469, flare: 0.568, drop_cm: 0.904}
+  params: {length: 0.874, waist_ease_cm: 1.915, hip_ease_cm: 7.469, flare: 0.568, drop_cm: 0.377}
 - id: jeans-000
   type: jeans
   fabric: denim

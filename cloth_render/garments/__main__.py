@@ -140,6 +140,8 @@ def cmd_rates(a) -> int:
     cat = load_catalogue(a.manifest, a.fabrics)
     s, n_frames = _rate_settings(a)
     draws = rates.plan(cat, a.types or cat.types, a.per_type, a.outfits, a.seed)
+    if a.only:   # the same draws as the whole table's, for these types only (a fix to one type)
+        draws = [d for d in draws if d.name in a.only]
     rows_log = Path(a.out).with_suffix(".rows.jsonl") if a.out else None
     report = rates.run(draws, s, n_frames, a.workers, rows_log, Path(a.resume) if a.resume else None)
     for t, r in sorted(report.items()):
@@ -187,6 +189,9 @@ def main(argv=None) -> int:
     rt = sub.add_parser("rates", help="gate pass rates and seconds per drape, per type (runs Blender)")
     rt.add_argument("--types", nargs="*", default=[])
     rt.add_argument("--per-type", type=int, default=3)
+    rt.add_argument("--only", nargs="*", default=[],
+                    help="drape only these types' draws of the plan --types makes (the whole table's bodies "
+                    "and poses: re-measure one type after a fix to it)")
     rt.add_argument("--frames", type=int, default=20)
     rt.add_argument("--resolution", type=float, default=0.025)
     rt.add_argument("--retries", type=int, default=None,

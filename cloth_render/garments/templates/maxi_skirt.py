@@ -11,10 +11,14 @@ FABRICS = ('silk', 'chiffon', 'cotton_poplin', 'linen', 'cotton_jersey')  # the 
 ROLE = "bottom"
 PARAM_RANGES = {
     "length": (0.8, 0.95),          # waist-to-hem as a share of waist-to-ankle
-    "waist_ease_cm": (2.0, 5.0),
+    # At the natural waist and snug there: an ankle-length flared skirt weighs 2-3x a knee-length
+    # one, and with the skirt draft's 2-5 cm ease and up to 6 cm drop its waist slid over the
+    # hips and stretched (4 of 10 paper-config drapes: worn at the thighs, hem on the floor;
+    # docs/garments.md "Maxi skirts slid down").
+    "waist_ease_cm": (1.0, 3.0),
     "hip_ease_cm": (4.0, 12.0),
     "flare": (0.35, 1.0),           # a straight ankle-length skirt would hobble a stride
-    "drop_cm": (0.0, 6.0),
+    "drop_cm": (0.0, 2.5),
 }
 
 
