@@ -78,3 +78,16 @@ def test_two_workers_give_the_serial_result_and_a_rerun_is_all_cache_hits(tmp_pa
                         rows_log=tmp_path / "new.rows.jsonl", resume=moved)
     assert resumed == again and not (tmp_path / "c").exists()
     assert len(rates.read_log(tmp_path / "new.rows.jsonl")) == 2
+
+
+def test_summarize_prints_and_writes_a_logs_table_without_blender(tmp_path, capsys):
+    from cloth_render.garments.__main__ import main
+
+    log = tmp_path / "t.rows.jsonl"
+    rows = [{"name": "coat", "key": f"k{i}", "passed": i != 2, "seconds": 30.0 + i, "cached": False,
+             "vertices": 4000, "failure": "seam gap 2.0 cm" if i == 2 else ""} for i in range(4)]
+    log.write_text("".join(json.dumps(r) + "\n" for r in rows))
+    assert main(["rates", "--summarize", str(log), "--out", str(tmp_path / "t.json")]) == 0
+    assert "| coat | 3/4 | 75 % | 31.5 | 4000 |" in capsys.readouterr().out
+    assert json.loads((tmp_path / "t.json").read_text())["coat"]["failures"] == ["seam gap 2.0 cm"]
+    assert "| coat | 3/4 |" in (tmp_path / "t.md").read_text()
