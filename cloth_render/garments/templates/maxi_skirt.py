@@ -11,10 +11,10 @@ FABRICS = ('silk', 'chiffon', 'cotton_poplin', 'linen', 'cotton_jersey')  # the 
 ROLE = "bottom"
 PARAM_RANGES = {
     "length": (0.8, 0.95),          # waist-to-hem as a share of waist-to-ankle
-    # At the natural waist and snug there: an ankle-length flared skirt weighs 2-3x a knee-length
-    # one, and with the skirt draft's 2-5 cm ease and up to 6 cm drop its waist slid over the
-    # hips and stretched (4 of 10 paper-config drapes: worn at the thighs, hem on the floor;
-    # docs/garments.md "Maxi skirts slid down").
+    # At the natural waist and snug there, as maxi skirts are worn. This did not stop heavy maxi
+    # skirts sliding over the hips (8 of 24 paper-config drapes with it, 5 of 15 without): their
+    # waist edge stretches 25-46 % under the skirt's weight, which only a waistband stiffer than
+    # the cloth would stop (docs/garments.md "Maxi skirts slid down").
     "waist_ease_cm": (1.0, 3.0),
     "hip_ease_cm": (4.0, 12.0),
     "flare": (0.35, 1.0),           # a straight ankle-length skirt would hobble a stride
