@@ -59,7 +59,7 @@ from cloth_render.scene.normals import vertex_normals
 DRAPE_VERSION = 3  # bump when the simulation recipe changes what a key produces
 
 
-def _hash_files(files) -> str:
+def hash_files(files) -> str:
     h = hashlib.sha256()
     for f in files:
         h.update(f.read_bytes())
@@ -70,7 +70,7 @@ _HERE = Path(__file__).resolve().parent  # cloth_render/garments, this file incl
 _TEMPLATES = _HERE / "templates"
 
 
-def _core_files() -> list[Path]:
+def core_files() -> list[Path]:
     """The code every drape runs: garments/ without its per-type templates and without the
     tools that only read or report drapes (editing those keeps the cache and a rates log,
     keyed by drape key, valid), plus the Blender cloth call."""
@@ -79,7 +79,7 @@ def _core_files() -> list[Path]:
     return files + [_TEMPLATES / "__init__.py", _HERE.parent / "blender" / "cloth.py"]
 
 
-def _template_files(garment_type: str) -> list[Path]:
+def template_files(garment_type: str) -> list[Path]:
     """A type's template module and the templates it imports (bodice, trousers, ...), by reading
     its import lines: editing one template re-drapes only the types built from it."""
     todo, seen = [_TEMPLATES / f"{garment_type}.py"], set()
@@ -95,15 +95,15 @@ def _template_files(garment_type: str) -> list[Path]:
     return sorted(seen)
 
 
-CORE_HASH = _hash_files(_core_files())
+CORE_HASH = hash_files(core_files())
 
 
 @lru_cache(maxsize=None)
 def code_hash(garment_types: tuple[str, ...]) -> str:
     """Hash of the code that turns these types' specs into cloth: a template edit must not hit
     old drapes of its types, and need not throw away the others'."""
-    files = sorted({f for t in garment_types for f in _template_files(t)})
-    return CORE_HASH + _hash_files(files)
+    files = sorted({f for t in garment_types for f in template_files(t)})
+    return CORE_HASH + hash_files(files)
 
 
 def thresholds(s: DrapeSection) -> GateThresholds:

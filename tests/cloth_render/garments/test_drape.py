@@ -85,15 +85,15 @@ def test_key_covers_the_outfits_templates_and_no_other(body, monkeypatch):
     """A template edit re-drapes its types (and those built on it), not the rest of the wardrobe."""
     frames, faces = body
     s = DrapeSection()
-    assert [f.name for f in drape_mod._template_files("maxi_skirt")] == ["maxi_skirt.py", "skirt.py"]
-    assert [f.name for f in drape_mod._template_files("hoodie")] == ["bodice.py", "hoodie.py"]
-    assert drape_mod._template_files("no-such-type") == []
-    real = drape_mod._hash_files
+    assert [f.name for f in drape_mod.template_files("maxi_skirt")] == ["maxi_skirt.py", "skirt.py"]
+    assert [f.name for f in drape_mod.template_files("hoodie")] == ["bodice.py", "hoodie.py"]
+    assert drape_mod.template_files("no-such-type") == []
+    real = drape_mod.hash_files
 
     def key_after_editing(name):
         # pretend `name` was edited: any set of files holding it hashes differently
-        monkeypatch.setattr(drape_mod, "_hash_files", lambda fs: real(fs) + str(any(f.name == name for f in fs)))
-        monkeypatch.setattr(drape_mod, "CORE_HASH", drape_mod._hash_files(drape_mod._core_files()))
+        monkeypatch.setattr(drape_mod, "hash_files", lambda fs: real(fs) + str(any(f.name == name for f in fs)))
+        monkeypatch.setattr(drape_mod, "CORE_HASH", drape_mod.hash_files(drape_mod.core_files()))
         drape_mod.code_hash.cache_clear()
         return drape_key(SKIRT, frames, faces, s, 0)
 
