@@ -176,6 +176,10 @@ class DrapeSection:
     max_inside_fraction: float = bounded(0.005, 0.0, 1.0)
     max_seam_gap_m: float = bounded(0.01, 0.0, 1.0)
     max_stretch_p99: float = bounded(1.3, 1.0, 10.0)
+    max_band_slide_m: float = bounded(0.05, 0.0, 1.0)  # a waistband sunk further has slid off the waist
+    # stiffened bands (Panel.bands: waistbands) are this many times the fabric's stiffness:
+    # doubled, interfaced cloth that keeps a skirt's waist from stretching over the hips
+    band_stiffness: float = bounded(10.0, 1.0, 1000.0)
     # Drape cache (shared across runs; relative = the project root). None: no cache.
     cache_dir: Optional[Path] = Path(".cache/drapes")
 

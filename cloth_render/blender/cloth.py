@@ -43,6 +43,9 @@ class ClothJob:
     gravity: float = 1.0         # share of the scene's gravity acting on the cloth
     record: tuple[int, ...] = ()  # frame indices (0-based) to return; () = last only
     pin: np.ndarray | None = None  # (N,) weights in [0, 1] of a pin group, optional
+    # (N,) weights in [0, 1]: stiffness rises from the cloth's (0) to the *_stiffness_max
+    # values of `cloth` (1) along it: stiffened bands (waistbands); optional
+    band: np.ndarray | None = None
 
 
 def write_pc2(path: str, frames: np.ndarray) -> None:
@@ -111,11 +114,11 @@ def simulate(job: ClothJob) -> dict[int, np.ndarray]:
         flat = cloth.shape_key_add(name="flat", from_mix=False)
         flat.data.foreach_set("co", np.asarray(job.rest, np.float32).ravel())
         flat.value = 0.0
-        if job.pin is not None:
-            vg = cloth.vertex_groups.new(name="pin")
-            for i, w in enumerate(job.pin):
-                if w > 0:
-                    vg.add([int(i)], float(w), "REPLACE")
+        for name, weights in (("pin", job.pin), ("band", job.band)):
+            if weights is not None:
+                vg = cloth.vertex_groups.new(name=name)
+                for i in np.flatnonzero(np.asarray(weights) > 0):
+                    vg.add([int(i)], float(weights[i]), "REPLACE")
         # Blender only hands the rest shape key to the cloth (CD_CLOTH_ORCO) when a constructive
         # modifier runs before it; a weld at distance 0 is one that changes nothing here.
         weld = cloth.modifiers.new("rest_shape_enabler", "WELD")
@@ -127,6 +130,9 @@ def simulate(job: ClothJob) -> dict[int, np.ndarray]:
         s.rest_shape_key = flat
         if job.pin is not None:
             s.vertex_group_mass = "pin"
+        if job.band is not None:  # weight 1 takes tension/compression/shear/bending *_max
+            s.vertex_group_structural_stiffness = s.vertex_group_shear_stiffness = "band"
+            s.vertex_group_bending = "band"
         _set(s, job.cloth, "cloth")
         _set(md.collision_settings, job.collision, "cloth collision")
         md.point_cache.frame_start, md.point_cache.frame_end = 1, n_frames

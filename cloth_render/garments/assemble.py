@@ -42,6 +42,7 @@ class PreparedOutfit:
     rest: np.ndarray             # (N, 3) rest shape: spring lengths come from it
     faces: np.ndarray            # (M, 3)
     sew_pairs: np.ndarray        # (K, 2)
+    band: np.ndarray             # (N,) 1 on stiffened bands (waistbands, Panel.bands), else 0
 
     @property
     def area_m2(self) -> float:
@@ -98,4 +99,5 @@ def prepare_outfit(outfit: OutfitSpec, rest_body: np.ndarray, body_faces: np.nda
     return PreparedOutfit(
         out, m, np.vstack([g.start for g in out]), np.vstack([g.rest for g in out]),
         np.vstack([g.mesh.faces + g.offset for g in out]).astype(np.int32),
-        np.vstack([g.mesh.seam_pairs + g.offset for g in out]).astype(np.int32))
+        np.vstack([g.mesh.seam_pairs + g.offset for g in out]).astype(np.int32),
+        np.concatenate([g.mesh.band if g.mesh.band is not None else np.zeros(len(g.start)) for g in out]))

@@ -16,6 +16,7 @@ the measurements behind every step:
      - fraction of cloth vertices inside the final body  <= max_inside_fraction
      - largest gap between sewn vertex pairs when welded  <= max_seam_gap_m
      - p99 of edge length / flat length                   <= max_stretch_p99
+     - how far a waistband sank down the body              <= max_band_slide_m
      - finite, no vertex flung away (explosion)
 A failing drape is simulated again with a new seed (start jitter) and longer sewing up to
 `retries` times;
@@ -107,7 +108,8 @@ def code_hash(garment_types: tuple[str, ...]) -> str:
 
 
 def thresholds(s: DrapeSection) -> GateThresholds:
-    return GateThresholds(s.max_inside_fraction, s.max_seam_gap_m, s.max_stretch_p99)
+    return GateThresholds(s.max_inside_fraction, s.max_seam_gap_m, s.max_stretch_p99,
+                          max_band_slide_m=s.max_band_slide_m)
 
 
 def sim_settings(s: DrapeSection) -> dict:
@@ -224,6 +226,9 @@ def _cloth_params(prep: PreparedOutfit, s: DrapeSection, n_vertices: int) -> tup
     cloth["quality"] = s.quality_steps
     if s.sewing_force_max > 0:
         cloth["sewing_force_max"] = s.sewing_force_max
+    if prep.band.any():  # the stiffness a band vertex (weight 1, ClothJob.band) takes
+        for k in ("tension", "compression", "shear", "bending"):
+            cloth[f"{k}_stiffness_max"] = s.band_stiffness * cloth[f"{k}_stiffness"]
     # cloth meets cloth between layers, and on one garment where a facing (lapel, collar) lies
     # on the panel it is sewn to
     multi = len(prep.garments) > 1 or any(g.flat is not None and g.flat.has_facings for g in prep.garments)
@@ -256,7 +261,7 @@ def sew_job(prep: PreparedOutfit, body_frames: np.ndarray, body_faces: np.ndarra
     return ClothJob(start=start, rest=prep.rest, faces=prep.faces, sew_pairs=prep.sew_pairs,
                     body_faces=np.asarray(body_faces), body_frames=frames, cloth=cloth, collision=collision,
                     body_collision=body, gravity=s.sew_gravity,
-                    record=tuple(range(len(frames) // 3, len(frames))))
+                    record=tuple(range(len(frames) // 3, len(frames))), band=band_weights(prep.band))
 
 
 def max_gap(x: np.ndarray, pairs: np.ndarray) -> float:
@@ -291,7 +296,22 @@ def pose_job(prep: PreparedOutfit, wm: WeldMap, sewn: np.ndarray, body_frames: n
     frames = schedule(body_frames, s)
     return ClothJob(start=start, rest=rest, faces=wm.faces, sew_pairs=np.zeros((0, 2), np.int32),
                     body_faces=np.asarray(body_faces), body_frames=frames, cloth=cloth, collision=collision,
-                    body_collision=body, gravity=1.0, record=(len(frames) - 1,))
+                    body_collision=body, gravity=1.0, record=(len(frames) - 1,),
+                    band=band_weights(wm.merge(prep.band[:, None])[:, 0]))
+
+
+def band_weights(band: np.ndarray) -> np.ndarray | None:
+    """The cloth's band vertex group, None when the outfit has no stiffened band."""
+    return band if band.any() else None
+
+
+def band_labels(prep: PreparedOutfit) -> np.ndarray:
+    """(N,) garment number + 1 on each garment's band vertices, else 0 (the band gate)."""
+    labels = np.zeros(len(prep.start), np.int64)
+    for i, g in enumerate(prep.garments):
+        sl = slice(g.offset, g.offset + len(g.start))
+        labels[sl] = np.where(prep.band[sl] > 0.5, i + 1, 0)
+    return labels
 
 
 def welded_layers(prep: PreparedOutfit, wm: WeldMap) -> np.ndarray:
@@ -380,7 +400,8 @@ def drape(outfit: OutfitSpec, body_frames: np.ndarray, body_faces: np.ndarray, s
             final = clean_up(prep, wm, final, body_frames[-1], body_faces, s)
         final = wm.split(final)
         gates = measure(final, prep.faces, prep.rest, prep.sew_pairs, body_frames[-1], body_faces,
-                        thresholds(s), sewn=sewn)
+                        thresholds(s), sewn=sewn, band=band_labels(prep), start=prep.start,
+                        rest_body=body_frames[0])
         if gates.passed:
             break
     gates = GateReport(**{**gates.to_dict(), "attempts": attempt + 1, "seconds": time.perf_counter() - t0})

@@ -71,6 +71,11 @@ class Panel:
     facing: bool = False
     # stitched lines on the flat (cm, this panel's frame): pockets, plackets, yokes (details.py)
     details: tuple[tuple[tuple[float, float], ...], ...] = ()
+    # stiffened bands along edges, (edge name, width cm): a waistband or cuff is doubled and
+    # interfaced cloth, far stiffer than the panel; the drape gives the cloth within `width` of
+    # that edge DrapeSection.band_stiffness times the fabric's stiffness (a skirt's waist edge
+    # as soft as the cloth stretched 25-46 % and slid over the hips: docs/garments.md)
+    bands: tuple[tuple[str, float], ...] = ()
 
     def outline(self) -> np.ndarray:
         """(N, 2) corner-to-corner outline without the repeated closing point."""
@@ -171,7 +176,7 @@ def mirror_panel(panel: Panel, name: str, placement: Placement) -> Panel:
     """Mirror x -> -x (a left piece from a right one), keeping the outline counter-clockwise."""
     edges = tuple(Edge(e.name, tuple((-x, y) for x, y in reversed(e.points))) for e in reversed(panel.edges))
     details = tuple(tuple((-x, y) for x, y in line) for line in panel.details)
-    return Panel(name, edges, placement, panel.group, panel.facing, details)
+    return replace(panel, name=name, edges=edges, placement=placement, details=details)
 
 
 # ------------------------------------------------------------------ validation

@@ -75,6 +75,11 @@ class TubeSections:
         if key not in self.cache:
             zq = min(max(key[1], 0.1), self.body.neck_z + 0.03)
             parts = [p for p in self.sl.parts(zq) if np.abs(p[:, 0]).min() < self.core]
+            if zq < self.body.crotch_z:
+                # below the crotch the tube is the hull of both legs: parted legs (A-pose) keep
+                # their calves farther than `core` from the centre, and a tube that lost them
+                # shrank to a point, so a maxi skirt's lower rows started 20x stretched
+                parts += [self.sl.part_at(zq, self.leg_axis_x(n, zq)) for n in LEGS]
             pts = np.concatenate(parts) if parts else np.zeros((1, 3))
             lo, hi = pts.min(axis=0), pts.max(axis=0)
             c = np.array([0.5 * (lo[0] + hi[0]), 0.5 * (lo[1] + hi[1]), z])
@@ -82,6 +87,12 @@ class TubeSections:
                                0.5 * (hi[0] - lo[0]), 0.5 * (hi[1] - lo[1]))
         c, es, ef, a1, a2 = self.cache[key]
         return np.array([c[0], c[1], z]), es, ef, a1, a2
+
+    def leg_axis_x(self, name: str, z: float) -> float:
+        """x of a leg's axis at height z (the leg tube's line, extended)."""
+        tube = getattr(self.body, name)
+        top, bot = np.array(tube.top), np.array(tube.bottom)
+        return float(bot[0] + (z - bot[2]) / (top[2] - bot[2]) * (top[0] - bot[0]))
 
     def leg(self, name: str, z: float) -> tuple[np.ndarray, np.ndarray, np.ndarray, float, float]:
         """A trouser leg's tube at height z: the leg below the crotch, that half of the hips above."""
@@ -91,9 +102,7 @@ class TubeSections:
             sign = 1.0 if name.endswith("l") else -1.0
             zq = min(max(key[1], 0.1), b.waist_z + 0.15)
             if zq < b.crotch_z + 0.01:
-                top, bot = np.array(tube.top), np.array(tube.bottom)
-                x_axis = bot[0] + (zq - bot[2]) / (top[2] - bot[2]) * (top[0] - bot[0])
-                pts = self.sl.part_at(zq, float(x_axis))
+                pts = self.sl.part_at(zq, self.leg_axis_x(name, zq))
             else:
                 pts = self.sl.part_at(zq, 0.0)
                 pts = np.vstack([pts[sign * pts[:, 0] >= 0], [[0.0, p[1], zq] for p in pts[:1]]])

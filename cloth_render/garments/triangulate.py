@@ -38,6 +38,7 @@ class GarmentMesh:
     seam_names: tuple[str, ...]
     panel_names: tuple[str, ...]
     corner_uv: np.ndarray | None = None  # (M, 3, 2) m; set when UVs are not per vertex (external)
+    band: np.ndarray | None = None       # (N,) 1 on the panels' stiffened bands (Panel.bands), else 0
 
     @property
     def uv(self) -> np.ndarray:
@@ -132,15 +133,28 @@ def mesh_panel(panel: Panel, n_seg: dict[str, int], h: float, where: str
     return pts, tri.astype(np.int32), edge_ids
 
 
+def band_weights(panel: Panel, pts: np.ndarray, where: str) -> np.ndarray:
+    """(N,) 1 for the panel's mesh points within a band's width of its edge (Panel.bands)."""
+    w = np.zeros(len(pts))
+    for name, width in panel.bands:
+        try:
+            e = panel.edge(name).array()
+        except KeyError:
+            raise GarmentError(f"{where}: band names missing edge {name!r}") from None
+        w[_point_segment_distance(pts, e[:-1], e[1:]) <= width + 1e-6] = 1.0
+    return w
+
+
 def triangulate(flat: GarmentFlat, h_cm: float = 2.0) -> GarmentMesh:
     """Mesh every panel with target edge length h_cm and collect the seam vertex pairs."""
     n_seg = _segments_per_edge(flat, h_cm)
-    all_pts, all_faces, vpanel, fpanel = [], [], [], []
+    all_pts, all_faces, vpanel, fpanel, band = [], [], [], [], []
     edge_vid: dict[tuple[str, str], np.ndarray] = {}
     offset = 0
     for pi, p in enumerate(flat.panels):
-        pts, tri, eids = mesh_panel(p, {e.name: n_seg[(p.name, e.name)] for e in p.edges}, h_cm,
-                                    f"garment {flat.name!r} panel {p.name!r}")
+        where = f"garment {flat.name!r} panel {p.name!r}"
+        pts, tri, eids = mesh_panel(p, {e.name: n_seg[(p.name, e.name)] for e in p.edges}, h_cm, where)
+        band.append(band_weights(p, pts, where))
         all_pts.append(pts)
         all_faces.append(tri + offset)
         vpanel.append(np.full(len(pts), pi, np.int32))
@@ -167,4 +181,5 @@ def triangulate(flat: GarmentFlat, h_cm: float = 2.0) -> GarmentMesh:
         pairs_arr, sid_arr = np.zeros((0, 2), np.int32), np.zeros(0, np.int32)
     return GarmentMesh(flat.name, np.vstack(all_pts), np.vstack(all_faces).astype(np.int32),
                        np.concatenate(vpanel), np.concatenate(fpanel), pairs_arr, sid_arr,
-                       tuple(s.name for s in flat.seams), tuple(p.name for p in flat.panels))
+                       tuple(s.name for s in flat.seams), tuple(p.name for p in flat.panels),
+                       band=np.concatenate(band))

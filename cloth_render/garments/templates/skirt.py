@@ -15,6 +15,7 @@ from cloth_render.garments.measure import BodyMeasurements
 GARMENT_TYPE = "skirt"
 FABRICS = ('denim', 'cotton_poplin', 'wool_suiting', 'silk', 'linen')  # the manifest draws from these (repeats weight)
 ROLE = "bottom"
+WAISTBAND_CM = 3.5   # a stiffened band under the waist edge (Panel.bands): what holds a skirt up
 PARAM_RANGES = {
     "length": (0.25, 0.75),       # waist-to-hem as a share of waist-to-ankle
     "waist_ease_cm": (2.0, 5.0),
@@ -46,7 +47,8 @@ def build(name: str, p: dict, m: BodyMeasurements) -> GarmentFlat:
 
     def panel(pname: str, phi: float) -> Panel:
         edges = (Edge("hem", hem), Edge("side_right", right), Edge("waist", waist), Edge("side_left", left))
-        return Panel(pname, edges, Placement("torso", phi, 0.0, length + p["drop_cm"], "waist_z"))
+        return Panel(pname, edges, Placement("torso", phi, 0.0, length + p["drop_cm"], "waist_z"),
+                     bands=(("waist", WAISTBAND_CM),))
 
     panels = (panel("front", 0.0), panel("back", 180.0))
     seams = (Seam("side_left_of_wearer", ("front", "side_right"), ("back", "side_left")),

@@ -12,6 +12,8 @@ over the seat (without it the seat stretched past the gate in the first drapes).
 
 from __future__ import annotations
 
+from dataclasses import replace
+
 from cloth_render.garments.flat import (
     Edge,
     GarmentFlat,
@@ -26,6 +28,7 @@ from cloth_render.garments.measure import BodyMeasurements
 GARMENT_TYPE = "trousers"
 FABRICS = ('denim', 'wool_suiting', 'cotton_poplin', 'linen')  # the manifest draws from these (repeats weight)
 ROLE = "bottom"
+WAISTBAND_CM = 3.5   # a stiffened band under the waist edge (Panel.bands), as on jeans and suit trousers
 PARAM_RANGES = {
     "inseam": (0.85, 1.0),         # share of crotch-to-ankle
     "waist_ease_cm": (2.0, 5.0),
@@ -76,9 +79,11 @@ def legs_flat(name: str, garment_type: str, p: dict, m: BodyMeasurements) -> Gar
 
     crease_f = -ext_f + d_in + hem_f / 2
     crease_b = -ext_b + d_in + (hem_f + ext_b - ext_f + seat) / 2
-    front_l = Panel("front_left", half(ext_f, hem_f, back=False), place("leg_l", 0.0, crease_f))
-    back_shape = Panel("back", half(ext_b, hem_f + ext_b - ext_f, back=True), place("leg_r", 180.0, crease_b))
-    back_r = Panel("back_right", back_shape.edges, back_shape.placement)
+    band = (("waist", WAISTBAND_CM),)
+    front_l = Panel("front_left", half(ext_f, hem_f, back=False), place("leg_l", 0.0, crease_f), bands=band)
+    back_shape = Panel("back", half(ext_b, hem_f + ext_b - ext_f, back=True), place("leg_r", 180.0, crease_b),
+                       bands=band)
+    back_r = replace(back_shape, name="back_right")
     back_l = mirror_panel(back_shape, "back_left", place("leg_l", 180.0, -crease_b))
     front_r = mirror_panel(front_l, "front_right", place("leg_r", 0.0, -crease_f))
     panels = (front_l, front_r, back_l, back_r)

@@ -38,10 +38,15 @@ def test_small_drape_passes_gates_is_deterministic_and_cached(body, tmp_path, mo
     frames, faces = body
     calls = []
     real = drape_mod.simulate_cloth
-    monkeypatch.setattr(drape_mod, "simulate_cloth", lambda job: calls.append(len(job.start)) or real(job))
+    bands = []
+    monkeypatch.setattr(drape_mod, "simulate_cloth",
+                        lambda job: calls.append(len(job.start)) or bands.append(job.band) or real(job))
     s = small(tmp_path)
 
     first = drape(SKIRT, frames, faces, s, seed=3)
+    # both runs stiffen the waistband (Panel.bands): a band of vertices along the top edge
+    assert all(b is not None and 0.05 < b.mean() < 0.4 for b in bands)
+    assert first.gates.band_slide_m < 0.05   # the waistband stays at the waist
     # two Blender runs: sewing the ~1k vertex panels, then posing the welded skirt
     assert len(calls) == 2 and 600 < calls[0] < 1500 and calls[1] < calls[0]
     g = first.garments[0]

@@ -58,3 +58,22 @@ def test_weld_merges_sewn_vertices_at_their_mean():
     assert len(wv) == 5 and ids[1] == ids[3]
     np.testing.assert_allclose(wv[ids[1]], [1.01, 0, 0])
     assert wf[0, 1] == wf[1, 0]
+
+
+def test_band_gate_measures_the_drop_down_the_body_and_follows_the_body(ball):
+    """A band placed round the ball's equator: one garment's band sinks 12 cm relative to the
+    ball (the gate's drop), the other stays; moving the whole ball with the cloth is no drop."""
+    body, body_faces = ball
+    v, f = grid(z=0.0)
+    th = GateThresholds()
+    band = np.zeros(len(v), int)
+    band[:11], band[11:22] = 1, 2            # two garments' bands: the first two grid rows
+    moved = v.copy()
+    moved[:11, 2] -= 0.12
+    g = measure(moved, f, v, np.zeros((0, 2), int), body, body_faces, GateThresholds(max_stretch_p99=10.0),
+                band=band, start=v, rest_body=body)
+    assert g.band_slide_m == pytest.approx(0.12) and "waistband slid 12.0 cm" in g.reason and not g.passed
+    lifted = body + [0.0, 0.0, 0.3]          # the body rises (a pose) and the cloth goes with it
+    g = measure(v + [0.0, 0.0, 0.3], f, v, np.zeros((0, 2), int), lifted, body_faces, th,
+                band=band, start=v, rest_body=body)
+    assert g.band_slide_m == pytest.approx(0.0, abs=1e-9) and "waistband" not in g.reason

@@ -8,7 +8,7 @@ from cloth_render.garments.flat import polygon_area, validate
 from cloth_render.garments.measure import Slicer, measure_body
 from cloth_render.garments.placement import place
 from cloth_render.garments.templates import TEMPLATES
-from cloth_render.garments.triangulate import triangulate
+from cloth_render.garments.triangulate import triangulate, unique_edges
 
 
 @pytest.fixture(scope="module")
@@ -47,6 +47,12 @@ def test_template_builds_sews_meshes_and_starts_outside_the_body(body, gtype, wh
     x = place(mesh, flat, m, sl, surf)
     sd, _ = surf.signed_distance(x)
     assert sd.min() > 0.005  # pushed out towards half the 2 cm clearance: nothing starts inside
+    # the start is the flat wrapped round the body, not torn: before the torso tube kept the
+    # legs below the knee, the hems of ankle-length skirts started 10-27x stretched (p99 9-12)
+    e = unique_edges(mesh.faces)
+    ratio = np.linalg.norm(x[e[:, 0]] - x[e[:, 1]], axis=1) / (
+        np.linalg.norm(mesh.flat_cm[e[:, 0]] - mesh.flat_cm[e[:, 1]], axis=1) / 100.0)
+    assert np.percentile(ratio, 99) < 2.0
     # made to measure: the garment goes round the body with ease where it must
     names = {p.name for p in flat.panels}
     if {"front", "back"} <= names and t.ROLE != "bottom":
@@ -68,3 +74,26 @@ def test_seams_join_the_right_panels():
     pairs = {s.name: (s.a[0], s.b[0]) for s in flat.seams}
     assert pairs["side_left"] == ("front", "back") and pairs["armhole_left_front"] == ("front", "sleeve_l")
     assert pairs["underarm_right"] == ("sleeve_r", "sleeve_r")
+
+
+@pytest.mark.parametrize("gtype", ["skirt", "maxi_skirt", "trousers", "jeans", "leggings", "shorts"])
+def test_bottoms_have_a_waistband_under_the_waist_edge_and_nowhere_else(body, gtype):
+    """Panel.bands: every mesh vertex within the band width of the waist edge, and no other,
+    is on the stiffened band (weight 1); every panel has one, so the band runs all round."""
+    from cloth_render.garments.triangulate import band_weights
+
+    v, f, m, sl, surf = body
+    t = TEMPLATES[gtype]
+    flat = t.build("band-test", {k: 0.5 * (lo + hi) for k, (lo, hi) in t.PARAM_RANGES.items()}, m)
+    mesh = triangulate(flat, 2.0)
+    for pi, p in enumerate(flat.panels):
+        assert p.bands and p.bands[0][0] == "waist"
+        width = p.bands[0][1]
+        pts, w = mesh.flat_cm[mesh.vertex_panel == pi], mesh.band[mesh.vertex_panel == pi]
+        e = p.edge("waist").array()
+        # distance of each point to the straight waist edge (a segment on every bottom)
+        t = np.clip((pts - e[0]) @ (e[1] - e[0]) / np.sum((e[1] - e[0]) ** 2), 0.0, 1.0)
+        d = np.linalg.norm(pts - (e[0] + t[:, None] * (e[1] - e[0])), axis=1)
+        assert (w[d <= width - 0.01] == 1).all() and (w[d > width + 0.01] == 0).all()
+        assert 0 < w.sum() < 0.5 * len(w)
+        np.testing.assert_array_equal(w, band_weights(p, pts, "test"))
