@@ -19,7 +19,7 @@ PARAM_RANGES = {
     "neck_ease_cm": (2.0, 5.0),
     "neck_depth_cm": (5.0, 14.0),
     "sleeve_length": (0.75, 0.95),
-    "sleeve_ease_cm": (8.0, 14.0),
+    "sleeve_ease_cm": (10.0, 16.0),   # roomier than 8-14: see shirt.py (sleeve caps held open)
     "cuff_ease_cm": (5.0, 12.0),
 }
 

@@ -16,7 +16,9 @@ PARAM_RANGES = {
     "neck_ease_cm": (1.0, 3.0),
     "neck_depth_cm": (4.0, 10.0),
     "sleeve_length": (0.78, 0.92),
-    "sleeve_ease_cm": (6.0, 12.0),
+    # roomy, as shirt sleeves are cut: at 6-12 cm over the biceps the sleeve caps of thick-armed
+    # bodies stayed 2-3 cm open at the shoulder (3 of 24 paper-config draws failed); 15 closed them
+    "sleeve_ease_cm": (10.0, 16.0),
     "cuff_ease_cm": (8.0, 14.0),
     "hem_flare_cm": (0.0, 3.0),
 }
