@@ -70,7 +70,12 @@ def test_table1_runs_end_to_end_resumes_and_releases(tmp_path):
         assert (docs / "results" / fig).stat().st_size > 1000
     synthetic = json.loads((out / "eval/synthetic-test.json").read_text())
     oracle = next(r for r in synthetic["methods"] if r["method"] == "ground-truth")["summary"]
-    assert oracle["F_R"] == pytest.approx(1.0) and oracle["F_S"] == pytest.approx(1.0)
+    # the oracle scores perfectly on every accuracy the split defines (a tiny split may draw only
+    # single-colour garments, which have no reflectance edge: Acc_R^ER, Acc_S^ER and F are then undefined)
+    accuracies = {k: oracle[k] for k in ("Acc_R^ES", "Acc_R^ER", "Acc_S^ER", "Acc_S^ES", "F_R", "F_S")}
+    assert oracle["n_images_with_E_S"] > 0 and accuracies["Acc_R^ES"] is not None
+    assert all(v == pytest.approx(1.0) for v in accuracies.values() if v is not None), accuracies
+    assert oracle["RegionError_R"] == pytest.approx(0.0, abs=1e-9)
     assert oracle["siMSE_R_gt"] == pytest.approx(0.0, abs=1e-9)
     assert all(r["summary"]["s_per_image"] >= 0 for r in synthetic["methods"])
     # a second run finds every stage done
