@@ -188,6 +188,12 @@ class DrapeSection:
         """How far off the skin the simulated cloth rests (Blender keeps 8/9 of it)."""
         return self.collision_distance_m + self.body_thickness_m
 
+    @property
+    def layer_spacing_m(self) -> float:
+        """How far apart the simulation keeps two layers of an outfit: Blender's cloth-cloth
+        distance is twice self_distance, and a quarter more covers edges dipping on convex cloth."""
+        return 2.5 * self.self_distance_m
+
 
 @dataclass(frozen=True)
 class RunConfig:

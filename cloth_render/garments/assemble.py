@@ -32,6 +32,7 @@ class PreparedGarment:
     rest: np.ndarray             # (N, 3) m: the flat pattern (panels spaced apart) or the external mesh
     panel_group: np.ndarray      # (M,) int32 texture group per face
     offset: int                  # first vertex in the merged cloth
+    drafted_offset_m: float = 0.0  # the pattern is drafted for the body grown by this much (build_flat)
 
 
 @dataclass
@@ -69,24 +70,38 @@ def panel_groups_of(flat: GarmentFlat, mesh: GarmentMesh) -> np.ndarray:
     return groups[mesh.face_panel]
 
 
+def covers_upper_body(spec: GarmentSpec) -> bool:
+    """Tops, dresses and outer layers (external meshes too): what a garment over them must fit round."""
+    return spec.garment_type == "external" or get_template(spec.garment_type).ROLE != "bottom"
+
+
 def prepare_outfit(outfit: OutfitSpec, rest_body: np.ndarray, body_faces: np.ndarray,
                    resolution_m: float, clearance_m: float, layer_gap_m: float,
-                   skin_offset_m: float = 0.0) -> PreparedOutfit:
+                   skin_offset_m: float = 0.0, layer_spacing_m: float = 0.0) -> PreparedOutfit:
+    """The outfit's garments built, meshed and placed on the rest body, from the innermost out.
+
+    A garment worn over tops or dresses is drafted for the body grown by layer_spacing_m (how
+    far apart the simulation keeps two layers) per such garment under it, as a coat is cut to
+    go over a sweater: drafted for the bare body its ease is eaten by the layers under it and
+    the cloth ends stretched round them.  A top over a bottom is not (they meet at the hem).
+    """
     rest_body = np.asarray(rest_body, np.float64)
     m = measure_body(rest_body, body_faces)
     slicer = Slicer(rest_body, body_faces)
     surface = BodySurface(rest_body, body_faces)
     sections = TubeSections(m, slicer)
     out: list[PreparedGarment] = []
-    offset, panel_base = 0, 0
+    offset, panel_base, upper_below = 0, 0, 0
     for spec in outfit.garments:
+        drafted_offset = skin_offset_m + upper_below * layer_spacing_m
+        upper_below += covers_upper_body(spec)
         if spec.garment_type == "external":
             ext = load_external(spec.source, name=spec.model_id)
             mesh, flat, groups = ext.mesh, None, ext.panel_group
             rest = ext.vertices.astype(np.float64)
             start = surface.push_out(rest, 0.5 * clearance_m + layer_gap_m * spec.layer)
         else:
-            flat = build_flat(spec, m, skin_offset_m)
+            flat = build_flat(spec, m, drafted_offset)
             mesh = triangulate(flat, resolution_m * 100.0)
             start = place(mesh, flat, m, slicer, surface, clearance_m, layer_gap_m, sections)
             groups = panel_groups_of(flat, mesh)
@@ -94,7 +109,7 @@ def prepare_outfit(outfit: OutfitSpec, rest_body: np.ndarray, body_faces: np.nda
             rest[:, :2] = mesh.flat_cm / 100.0
             rest[:, 2] = (mesh.vertex_panel + panel_base) * REST_PANEL_SPACING_M
         panel_base += len(mesh.panel_names)
-        out.append(PreparedGarment(spec, flat, mesh, start, rest, groups, offset))
+        out.append(PreparedGarment(spec, flat, mesh, start, rest, groups, offset, drafted_offset))
         offset += len(start)
     return PreparedOutfit(
         out, m, np.vstack([g.start for g in out]), np.vstack([g.rest for g in out]),

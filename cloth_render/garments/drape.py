@@ -289,10 +289,9 @@ def pose_job(prep: PreparedOutfit, wm: WeldMap, sewn: np.ndarray, body_frames: n
     edges, lengths = flat_edge_lengths(wm, prep.faces, prep.rest)
     rest = relax_rest(wm.merge(sewn), edges, lengths, iterations=s.rest_relax_iterations)
     layer = welded_layers(prep, wm)
-    # 1.25: edges between vertices at the offset dip below it on convex skin; Blender's
-    # cloth-cloth distance is twice self_distance
+    # 1.25: edges between vertices at the offset dip below it on convex skin
     start = welded_start(rest, wm.faces, edges, lengths, BodySurface(body_frames[0], body_faces), layer,
-                         1.25 * s.skin_offset_m, 2.5 * s.self_distance_m, s.start_relax_rounds)
+                         1.25 * s.skin_offset_m, s.layer_spacing_m, s.start_relax_rounds)
     frames = schedule(body_frames, s)
     return ClothJob(start=start, rest=rest, faces=wm.faces, sew_pairs=np.zeros((0, 2), np.int32),
                     body_faces=np.asarray(body_faces), body_frames=frames, cloth=cloth, collision=collision,
@@ -336,17 +335,16 @@ def clean_up(prep: PreparedOutfit, wm: WeldMap, final: np.ndarray, body: np.ndar
                    0.5 * s.skin_offset_m, 2.0 * s.self_distance_m, s.cleanup_rounds, stretch_only=True)
 
 
-def _result(prep: PreparedOutfit, final: np.ndarray, gates: GateReport, key: str,
-            skin_offset_m: float) -> DrapeResult:
-    # fit is the design ease: measured against the body the patterns were drafted for (grown
-    # by the collision offset, assemble.build_flat), not the bare skin
-    drafted_for = prep.measurements.inflated(skin_offset_m)
+def _result(prep: PreparedOutfit, final: np.ndarray, gates: GateReport, key: str) -> DrapeResult:
     out = []
     for g in prep.garments:
         n = len(g.start)
         v = final[g.offset:g.offset + n]
         wv, wf, _ = weld(v, g.mesh.faces, g.mesh.seam_pairs)
-        fit = measured_fit(g.flat, get_template(g.spec.garment_type).ROLE, drafted_for) if g.flat else {}
+        # fit is the design ease: measured against the body the pattern was drafted for (grown
+        # by the collision offset and the layers under it, assemble.prepare_outfit), not the bare skin
+        fit = (measured_fit(g.flat, get_template(g.spec.garment_type).ROLE,
+                            prep.measurements.inflated(g.drafted_offset_m)) if g.flat else {})
         out.append(DrapedGarment(g.spec.model_id, g.spec.garment_type, wv, wf, g.mesh.uv, g.panel_group, fit,
                                  g.mesh.face_panel.astype(np.int32), detail_segments(g.flat)))
     return DrapeResult(out, gates, key)
@@ -379,7 +377,7 @@ def drape(outfit: OutfitSpec, body_frames: np.ndarray, body_faces: np.ndarray, s
     t0 = time.perf_counter()
     try:
         prep = prepare_outfit(outfit, body_frames[0], body_faces, s.resolution_m, s.clearance_m, s.layer_gap_m,
-                              s.skin_offset_m)
+                              s.skin_offset_m, s.layer_spacing_m)
     except ValueError as exc:  # GarmentError, ExternalGarmentError, an unmeasurable body: drop, with the reason
         inf = float("inf")
         return DrapeResult([], GateReport(False, 1.0, inf, inf, f"cannot build the outfit: {exc}", attempts=0,
@@ -405,7 +403,7 @@ def drape(outfit: OutfitSpec, body_frames: np.ndarray, body_faces: np.ndarray, s
         if gates.passed:
             break
     gates = GateReport(**{**gates.to_dict(), "attempts": attempt + 1, "seconds": time.perf_counter() - t0})
-    result = _result(prep, final, gates, key, s.skin_offset_m)
+    result = _result(prep, final, gates, key)
     if path is not None:
         save_result(path, result)
     return result
