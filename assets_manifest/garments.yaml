@@ -634,62 +634,62 @@ models:
 - id: long_dress-000
   type: long_dress
   fabric: cotton_jersey
-  params: {length: 0.844, chest_ease_cm: 9.728, waist_ease_cm: 10.358, hip_ease_cm: 10.811, flare_cm: 31.485, armhole_drop_cm: 7.284, neck_ease_cm: 4.849, neck_depth_cm: 13.952, sleeve_length: 0.822, sleeve_ease_cm: 12.491,
+  params: {length: 0.844, chest_ease_cm: 9.728, waist_ease_cm: 10.358, hip_ease_cm: 10.811, flare_cm: 31.485, armhole_drop_cm: 5.284, neck_ease_cm: 4.849, neck_depth_cm: 13.952, sleeve_length: 0.822, sleeve_ease_cm: 12.491,
     cuff_ease_cm: 6.401}
 - id: long_dress-001
   type: long_dress
   fabric: wool_knit
-  params: {length: 0.606, chest_ease_cm: 13.044, waist_ease_cm: 10.572, hip_ease_cm: 8.975, flare_cm: 20.689, armhole_drop_cm: 8.713, neck_ease_cm: 2.9, neck_depth_cm: 6.578, sleeve_length: 0.908, sleeve_ease_cm: 13.351,
+  params: {length: 0.606, chest_ease_cm: 13.044, waist_ease_cm: 10.572, hip_ease_cm: 8.975, flare_cm: 20.689, armhole_drop_cm: 6.713, neck_ease_cm: 2.9, neck_depth_cm: 6.578, sleeve_length: 0.908, sleeve_ease_cm: 13.351,
     cuff_ease_cm: 5.737}
 - id: long_dress-002
   type: long_dress
   fabric: cotton_jersey
-  params: {length: 0.557, chest_ease_cm: 12.941, waist_ease_cm: 7.005, hip_ease_cm: 10.969, flare_cm: 17.193, armhole_drop_cm: 8.82, neck_ease_cm: 3.234, neck_depth_cm: 9.918, sleeve_length: 0.864, sleeve_ease_cm: 13.163,
+  params: {length: 0.557, chest_ease_cm: 12.941, waist_ease_cm: 7.005, hip_ease_cm: 10.969, flare_cm: 17.193, armhole_drop_cm: 6.82, neck_ease_cm: 3.234, neck_depth_cm: 9.918, sleeve_length: 0.864, sleeve_ease_cm: 13.163,
     cuff_ease_cm: 6.242}
 - id: long_dress-003
   type: long_dress
   fabric: wool_knit
-  params: {length: 0.758, chest_ease_cm: 11.666, waist_ease_cm: 11.816, hip_ease_cm: 7.058, flare_cm: 30.31, armhole_drop_cm: 7.947, neck_ease_cm: 3.787, neck_depth_cm: 7.405, sleeve_length: 0.797, sleeve_ease_cm: 12.886,
+  params: {length: 0.758, chest_ease_cm: 11.666, waist_ease_cm: 11.816, hip_ease_cm: 7.058, flare_cm: 30.31, armhole_drop_cm: 5.947, neck_ease_cm: 3.787, neck_depth_cm: 7.405, sleeve_length: 0.797, sleeve_ease_cm: 12.886,
     cuff_ease_cm: 6.48}
 - id: long_dress-004
   type: long_dress
   fabric: linen
-  params: {length: 0.721, chest_ease_cm: 13.388, waist_ease_cm: 13.15, hip_ease_cm: 12.299, flare_cm: 12.952, armhole_drop_cm: 7.632, neck_ease_cm: 2.166, neck_depth_cm: 7.422, sleeve_length: 0.812, sleeve_ease_cm: 10.973,
+  params: {length: 0.721, chest_ease_cm: 13.388, waist_ease_cm: 13.15, hip_ease_cm: 12.299, flare_cm: 12.952, armhole_drop_cm: 5.632, neck_ease_cm: 2.166, neck_depth_cm: 7.422, sleeve_length: 0.812, sleeve_ease_cm: 10.973,
     cuff_ease_cm: 5.651}
 - id: long_dress-005
   type: long_dress
   fabric: linen
-  params: {length: 0.81, chest_ease_cm: 6.108, waist_ease_cm: 9.457, hip_ease_cm: 8.906, flare_cm: 33.116, armhole_drop_cm: 8.353, neck_ease_cm: 2.475, neck_depth_cm: 10.955, sleeve_length: 0.864, sleeve_ease_cm: 15.142,
+  params: {length: 0.81, chest_ease_cm: 6.108, waist_ease_cm: 9.457, hip_ease_cm: 8.906, flare_cm: 33.116, armhole_drop_cm: 6.353, neck_ease_cm: 2.475, neck_depth_cm: 10.955, sleeve_length: 0.864, sleeve_ease_cm: 15.142,
     cuff_ease_cm: 7.55}
 - id: long_dress-006
   type: long_dress
   fabric: cotton_poplin
-  params: {length: 0.905, chest_ease_cm: 10.184, waist_ease_cm: 12.84, hip_ease_cm: 6.124, flare_cm: 25.186, armhole_drop_cm: 7.587, neck_ease_cm: 4.657, neck_depth_cm: 10.336, sleeve_length: 0.777, sleeve_ease_cm: 15.847,
+  params: {length: 0.905, chest_ease_cm: 10.184, waist_ease_cm: 12.84, hip_ease_cm: 6.124, flare_cm: 25.186, armhole_drop_cm: 5.587, neck_ease_cm: 4.657, neck_depth_cm: 10.336, sleeve_length: 0.777, sleeve_ease_cm: 15.847,
     cuff_ease_cm: 6.923}
 - id: long_dress-007
   type: long_dress
   fabric: cotton_poplin
-  params: {length: 0.55, chest_ease_cm: 9.764, waist_ease_cm: 15.22, hip_ease_cm: 8.881, flare_cm: 23.091, armhole_drop_cm: 8.844, neck_ease_cm: 3.994, neck_depth_cm: 10.939, sleeve_length: 0.891, sleeve_ease_cm: 15.452,
+  params: {length: 0.55, chest_ease_cm: 9.764, waist_ease_cm: 15.22, hip_ease_cm: 8.881, flare_cm: 23.091, armhole_drop_cm: 6.844, neck_ease_cm: 3.994, neck_depth_cm: 10.939, sleeve_length: 0.891, sleeve_ease_cm: 15.452,
     cuff_ease_cm: 11.253}
 - id: long_dress-008
   type: long_dress
   fabric: cotton_jersey
-  params: {length: 0.562, chest_ease_cm: 7.973, waist_ease_cm: 8.076, hip_ease_cm: 7.693, flare_cm: 29.253, armhole_drop_cm: 8.215, neck_ease_cm: 4.032, neck_depth_cm: 8.406, sleeve_length: 0.916, sleeve_ease_cm: 15.235,
+  params: {length: 0.562, chest_ease_cm: 7.973, waist_ease_cm: 8.076, hip_ease_cm: 7.693, flare_cm: 29.253, armhole_drop_cm: 6.215, neck_ease_cm: 4.032, neck_depth_cm: 8.406, sleeve_length: 0.916, sleeve_ease_cm: 15.235,
     cuff_ease_cm: 8.189}
 - id: long_dress-009
   type: long_dress
   fabric: linen
-  params: {length: 0.738, chest_ease_cm: 12.948, waist_ease_cm: 13.17, hip_ease_cm: 9.316, flare_cm: 14.461, armhole_drop_cm: 8.465, neck_ease_cm: 2.443, neck_depth_cm: 8.52, sleeve_length: 0.899, sleeve_ease_cm: 12.782,
+  params: {length: 0.738, chest_ease_cm: 12.948, waist_ease_cm: 13.17, hip_ease_cm: 9.316, flare_cm: 14.461, armhole_drop_cm: 6.465, neck_ease_cm: 2.443, neck_depth_cm: 8.52, sleeve_length: 0.899, sleeve_ease_cm: 12.782,
     cuff_ease_cm: 6.322}
 - id: long_dress-010
   type: long_dress
   fabric: cotton_poplin
-  params: {length: 0.559, chest_ease_cm: 6.306, waist_ease_cm: 15.773, hip_ease_cm: 10.807, flare_cm: 29.195, armhole_drop_cm: 7.782, neck_ease_cm: 3.293, neck_depth_cm: 7.257, sleeve_length: 0.897, sleeve_ease_cm: 13.974,
+  params: {length: 0.559, chest_ease_cm: 6.306, waist_ease_cm: 15.773, hip_ease_cm: 10.807, flare_cm: 29.195, armhole_drop_cm: 5.782, neck_ease_cm: 3.293, neck_depth_cm: 7.257, sleeve_length: 0.897, sleeve_ease_cm: 13.974,
     cuff_ease_cm: 6.964}
 - id: long_dress-011
   type: long_dress
   fabric: cotton_poplin
-  params: {length: 0.87, chest_ease_cm: 9.796, waist_ease_cm: 14.799, hip_ease_cm: 12.091, flare_cm: 18.212, armhole_drop_cm: 7.169, neck_ease_cm: 4.714, neck_depth_cm: 5.479, sleeve_length: 0.882, sleeve_ease_cm: 12.425,
+  params: {length: 0.87, chest_ease_cm: 9.796, waist_ease_cm: 14.799, hip_ease_cm: 12.091, flare_cm: 18.212, armhole_drop_cm: 5.169, neck_ease_cm: 4.714, neck_depth_cm: 5.479, sleeve_length: 0.882, sleeve_ease_cm: 12.425,
     cuff_ease_cm: 7.172}
 - id: maxi_skirt-000
   type: maxi_skirt

@@ -15,7 +15,7 @@ PARAM_RANGES = {
     "waist_ease_cm": (6.0, 16.0),
     "hip_ease_cm": (6.0, 14.0),
     "flare_cm": (10.0, 34.0),       # per side seam at the hem: a stride needs room at the ankle
-    "armhole_drop_cm": (6.0, 9.0),    # deeper than the dress's 4-7: long sleeves on a shallow armhole held the shoulder seams open (docs/garments.md)
+    "armhole_drop_cm": (4.0, 7.0),
     "neck_ease_cm": (2.0, 5.0),
     "neck_depth_cm": (5.0, 14.0),
     "sleeve_length": (0.75, 0.95),
