@@ -32,7 +32,7 @@ def test_serve_listens_on_loopback_and_imports_no_torch(tmp_path):
             assert [x["id"] for x in json.load(r)["photos"]] == ["p0", "p1"]
     finally:
         p.send_signal(2)                     # Ctrl-C
-        out, err = p.communicate(timeout=30)
+        out, err = p.communicate(timeout=120)   # generous: a loaded 2-core machine once needed more than 30 s
     assert p.returncode == 0, err
     assert out.strip().splitlines()[-1] == "False"      # the tool and the metric run without torch
 
