@@ -30,21 +30,6 @@ from cloth_render.garments.measure import BodyMeasurements
 
 NECK_BASE_CM = 1.5
 
-# A top's front and back start higher on a deep torso. Wrapped round the torso with their top
-# 3 cm folded over the shoulders, their shoulder edges start apart by about 11 cm + 0.18 x
-# (chest girth - 78 cm) (31 long-dress draws, r = 0.96), up to 19-24 cm on the largest bodies;
-# from ~16 cm the first sewing frame pulls them straight through the shoulders, and the
-# vertices left inside the sewing form hold the shoulder and armhole seams 1-4 cm open on every
-# retry. Each cm higher starts them ~1.2 cm closer. A small body is not lifted: its top would
-# sew higher up the arms and the sleeve ends, pulled up the forearm, pinch open
-# (docs/garments.md "Tops sewn through the shoulders").
-LIFT_FROM_CHEST_CM, LIFT_PER_CHEST_CM, MAX_LIFT_CM = 85.0, 0.15, 6.0
-
-
-def start_lift_cm(m: BodyMeasurements) -> float:
-    """How much higher than the shoulders a top's torso panels start: 0 up to an 85 cm chest."""
-    return min(MAX_LIFT_CM, max(0.0, LIFT_PER_CHEST_CM * (m.chest_cm - LIFT_FROM_CHEST_CM)))
-
 
 @dataclass(frozen=True)
 class BodiceShape:
@@ -58,7 +43,6 @@ class BodiceShape:
     front_neck_depth: float
     back_neck_depth: float
     hem_z: float                              # metres, where y = 0 hangs at the start
-    start_lift: float = 0.0                   # cm the torso panels start above the shoulders
 
 
 def shape_for(m: BodyMeasurements, hem_z: float, chest_ease: float, armhole_drop: float,
@@ -94,8 +78,7 @@ def shape_for(m: BodyMeasurements, hem_z: float, chest_ease: float, armhole_drop
     # up the neck and hangs the garment from the throat).
     return BodiceShape(tuple(prof), shoulder_y, m.shoulder_half_width * cm + 1.0 + shoulder_ext,
                        shoulder_y + max(1.5, (m.neck_z - m.shoulder_z) * cm + 0.5),
-                       m.neck_half_width * cm + NECK_BASE_CM + neck_ease, front_neck_depth, 2.0, hem_z,
-                       start_lift_cm(m))
+                       m.neck_half_width * cm + NECK_BASE_CM + neck_ease, front_neck_depth, 2.0, hem_z)
 
 
 def _right_half(s: BodiceShape, neck_depth: float) -> list[Edge]:
@@ -128,10 +111,9 @@ def _join(a: Edge, b: Edge, name: str) -> Edge:
 
 
 def torso_place(s: BodiceShape, phi: float) -> Placement:
-    """Half the torso from angle phi (0 front, 180 back), shoulder rows at the shoulders (raised
-    by the start lift on a deep torso); rows above 3 cm under the shoulder point fold over it,
-    so shoulder seams start nearly closed."""
-    return Placement("torso", phi, 0.0, s.shoulder_y - s.start_lift, "shoulder_z", 180.0, s.shoulder_y - 3.0)
+    """Half the torso from angle phi (0 front, 180 back), shoulder rows at the shoulders; rows
+    above 3 cm under the shoulder point fold over it, so shoulder seams start nearly closed."""
+    return Placement("torso", phi, 0.0, s.shoulder_y, "shoulder_z", 180.0, s.shoulder_y - 3.0)
 
 
 def bodice_panels(s: BodiceShape, open_front: bool = False) -> list[Panel]:

@@ -99,29 +99,27 @@ def test_bottoms_have_a_waistband_under_the_waist_edge_and_nowhere_else(body, gt
         np.testing.assert_array_equal(w, band_weights(p, pts, "test"))
 
 
-@pytest.mark.parametrize("garment_type", ["long_dress", "tshirt", "blazer"])
-def test_tops_start_high_enough_that_their_shoulders_are_not_sewn_through_the_body(monkeypatch, garment_type):
+def test_long_dress_starts_high_enough_that_its_shoulders_are_not_sewn_through_the_body(monkeypatch):
     """On a deep torso the unlifted front and back start with their shoulder edges ~19 cm apart
     (the first sewing frame then pulls them through the shoulders); lifted, closer. A slim body
     (74 cm chest) is not lifted: its shoulders start close, and a lift would sew its sleeves
     higher up the arms."""
     from cloth_render.avatars import default_body, get_model
     from cloth_render.avatars.body import BodySpec
-    from cloth_render.garments.templates import bodice
+    from cloth_render.garments.templates import long_dress
 
-    template = TEMPLATES[garment_type]
     mdl = get_model()
     b = default_body()
     heavy = BodySpec({**b.phenotype, "weight": 0.8, "muscle": 0.8, "height": 0.9, "gender": 0.0},
                      b.skin_tone, b.skin_albedo)
     slim = BodySpec({**b.phenotype, "weight": 0.3, "muscle": 0.3, "height": 0.4, "gender": 1.0},
                     b.skin_tone, b.skin_albedo)
-    params = {k: 0.5 * (lo + hi) for k, (lo, hi) in template.PARAM_RANGES.items()}
+    params = {k: 0.5 * (lo + hi) for k, (lo, hi) in long_dress.PARAM_RANGES.items()}
 
     def shoulder_start_gap(body) -> float:
         v, f = mdl.rest(body), mdl.faces
         m, sl, surf = measure_body(v, f), Slicer(v, f), BodySurface(v, f)
-        flat = template.build(f"{garment_type}-test", params, m)
+        flat = long_dress.build("long_dress-test", params, m)
         mesh = triangulate(flat, 2.0)  # the paper config's cloth
         x = place(mesh, flat, m, sl, surf)
         ids = [i for i, n in enumerate(mesh.seam_names) if n.startswith("shoulder")]
@@ -129,7 +127,7 @@ def test_tops_start_high_enough_that_their_shoulders_are_not_sewn_through_the_bo
         return float(np.linalg.norm(x[p[:, 0]] - x[p[:, 1]], axis=1).max())
 
     lifted, slim_gap = shoulder_start_gap(heavy), shoulder_start_gap(slim)
-    monkeypatch.setattr(bodice, "LIFT_PER_CHEST_CM", 0.0)
+    monkeypatch.setattr(long_dress, "LIFT_PER_CHEST_CM", 0.0)
     unlifted, slim_unlifted = shoulder_start_gap(heavy), shoulder_start_gap(slim)
     assert unlifted > 0.16 and lifted < unlifted - 0.03
     assert slim_gap == slim_unlifted
