@@ -386,16 +386,14 @@ def drape(outfit: OutfitSpec, body_frames: np.ndarray, body_faces: np.ndarray, s
     final, gates = None, None
     attempts = 1 + max(0, s.retries)
     for attempt in range(attempts):
-        # A retry sews longer, from a new jitter (a seam that rings on its springs settles with
-        # time), and poses with finer solver steps: layers that stretch or pass through the body
-        # in a pose follow it with smaller steps (docs/garments.md "Retries pose with finer steps").
+        # A retry sews longer as well as from a new jitter: a seam that rings on its springs
+        # settles with time (docs/garments.md), one that sliding cloth drags open does not.
         sew_s = replace(s, sew_frames=s.sew_frames * (1 + attempt))
-        pose_s = replace(s, quality_steps=s.quality_steps * (1 + attempt))
         sewn = best_sewn(simulate_cloth(sew_job(prep, body_frames, body_faces, sew_s,
                                            np.random.default_rng([int(seed), attempt]))), prep.sew_pairs)
         if attempt + 1 < attempts and max_gap(sewn, prep.sew_pairs) > s.max_seam_gap_m:
             continue   # not sewn: the seam gate would fail whatever the pose does, skip its simulation
-        final = _last(simulate_cloth(pose_job(prep, wm, sewn, body_frames, body_faces, pose_s)))
+        final = _last(simulate_cloth(pose_job(prep, wm, sewn, body_frames, body_faces, s)))
         if s.cleanup_rounds > 0:
             final = clean_up(prep, wm, final, body_frames[-1], body_faces, s)
         final = wm.split(final)

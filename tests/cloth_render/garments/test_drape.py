@@ -139,24 +139,3 @@ def test_an_unsewn_attempt_is_retried_with_longer_sewing_and_no_pose_simulation(
     assert kinds == ["sew", "sew", "pose"]                    # the open attempt skipped its pose
     assert len(jobs[1].body_frames) == 2 * len(jobs[0].body_frames) == 2 * s.sew_frames
     assert r.gates.attempts == 2 and r.gates.max_seam_gap_m == 0.0
-
-
-def test_a_failed_pose_is_retried_with_twice_the_solver_steps(body, tmp_path, monkeypatch):
-    frames, faces = body
-    jobs = []
-
-    def fake(job):   # sewing always closes; the first pose leaves the cloth 5x stretched, the second does not
-        jobs.append(job)
-        x = np.array(job.start, np.float64)
-        if len(job.sew_pairs):
-            x[job.sew_pairs[:, 1]] = x[job.sew_pairs[:, 0]]
-            return {k: x for k in job.record}
-        poses = [j for j in jobs if not len(j.sew_pairs)]
-        return {len(job.body_frames) - 1: x * (5.0 if len(poses) == 1 else 1.0)}
-
-    monkeypatch.setattr(drape_mod, "simulate_cloth", fake)
-    s = small(tmp_path, retries=1, cleanup_rounds=0)
-    r = drape(SKIRT, frames, faces, s, seed=0, use_cache=False)
-    poses = [j for j in jobs if not len(j.sew_pairs)]
-    assert [j.cloth["quality"] for j in poses] == [s.quality_steps, 2 * s.quality_steps]
-    assert r.gates.attempts == 2
