@@ -37,11 +37,11 @@ def hem_end_gap(body, garment_type: str, seam: str) -> tuple[float, float]:
 
 @pytest.mark.parametrize("garment_type", ["long_dress", "shirt", "sweater"])
 def test_a_narrow_cuff_starts_wrapped_closed_round_the_arm_and_outside_it(body, garment_type, monkeypatch):
-    """A cuff narrower than the tube round the forearm used to start with its corners 6-8 cm
-    apart (the sewing springs then closed the underarm seam from the top down, its cuff end
-    last and 1-3 cm open); it now starts closed to within a few cm, still outside the arm."""
-    closed, clearance = hem_end_gap(body, garment_type, "underarm_left")
+    """A cuff narrower than the tube round the forearm used to start with its corners 9-11 cm
+    apart at the tightest cuff of the range (the sewing springs then closed the underarm seam from
+    the top down, its cuff end last and 1-3 cm open); it now starts within 5 cm, outside the arm."""
+    closed, nearest = hem_end_gap(body, garment_type, "underarm_left")
     monkeypatch.setattr(placement, "CLOSE_LIMBS", False)
     before, _ = hem_end_gap(body, garment_type, "underarm_left")
-    assert before > 0.05 and closed < 0.6 * before and closed < 0.035
-    assert clearance > 0.0
+    assert before > 0.08 and closed < 0.5 * before and closed < 0.05
+    assert nearest > 0.0
