@@ -131,6 +131,10 @@ def cmd_rates(a) -> int:
     from cloth_render.garments import rates
     from cloth_render.garments.catalogue import load_catalogue
 
+    if a.compare:     # two rows logs of the same plan -> the draws fixed and broken, no Blender
+        before, after = (list(rates.read_log(Path(f)).values()) for f in a.compare)
+        print(rates.compare_table(rates.compare(before, after)))
+        return 0
     if a.summarize:   # a (partial) rows log -> the table, no Blender
         report = rates.summarize(list(rates.read_log(Path(a.summarize)).values()))
         print(rates.table(report))
@@ -212,6 +216,9 @@ def main(argv=None) -> int:
                     "key matches a draw; default: OUT.rows.jsonl")
     rt.add_argument("--summarize", default="", metavar="ROWS_LOG",
                     help="print the table of a (partial) rows log and exit (writes --out if given)")
+    rt.add_argument("--compare", nargs=2, default=None, metavar=("BEFORE", "AFTER"),
+                    help="pair two rows logs of the same plan (two checkouts) by model and pose: the draws "
+                    "fixed and broken, and the exact McNemar p-value of that split; no Blender")
     rt.set_defaults(fn=cmd_rates)
 
     a = p.parse_args(argv)

@@ -174,3 +174,40 @@ def table(report: dict) -> str:
 def write(report: dict, out: Path) -> None:
     out.write_text(json.dumps(report, indent=1))
     out.with_suffix(".md").write_text(table(report) + "\n")
+
+
+def _by_draw(rows: list[dict]) -> dict[tuple, dict]:
+    """(models, pose, k) -> row: the k-th row of that model + pose (two draws can share both)."""
+    seen: dict[tuple, int] = {}
+    out = {}
+    for r in rows:
+        k = (r["models"], r["pose"])
+        seen[k] = seen.get(k, 0) + 1
+        out[k + (seen[k],)] = r
+    return out
+
+
+def compare(before: list[dict], after: list[dict]) -> dict:
+    """Paired outcomes of the draws two rows logs share (the same plan at two checkouts: their
+    drape keys differ, their models and poses do not). With tens of draws a rate moves by a few
+    draws either way by chance; what a change did is which draws it fixed and broke, and the
+    exact McNemar test says how likely that split is if the change did nothing."""
+    from scipy.stats import binomtest
+
+    a, b = _by_draw(before), _by_draw(after)
+    common = [k for k in a if k in b]
+    fixed = [k for k in common if not a[k]["passed"] and b[k]["passed"]]
+    broken = [k for k in common if a[k]["passed"] and not b[k]["passed"]]
+    n = len(fixed) + len(broken)
+    return {"draws": len(common), "passed_before": sum(a[k]["passed"] for k in common),
+            "passed_after": sum(b[k]["passed"] for k in common),
+            "fixed": [f"{k[0]} {k[1]}" for k in fixed],
+            "broken": [f"{k[0]} {k[1]}: {b[k]['failure'].split(': ', 1)[-1]}" for k in broken],
+            "p_value": float(binomtest(len(fixed), n, 0.5).pvalue) if n else 1.0}
+
+
+def compare_table(c: dict) -> str:
+    lines = [f"{c['draws']} draws in both logs: {c['passed_before']} passed before, {c['passed_after']} after; "
+             f"{len(c['fixed'])} fixed, {len(c['broken'])} broken (exact McNemar p = {c['p_value']:.2f})"]
+    lines += [f"  fixed:  {d}" for d in c["fixed"]] + [f"  broken: {d}" for d in c["broken"]]
+    return "\n".join(lines)

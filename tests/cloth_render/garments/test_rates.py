@@ -91,3 +91,30 @@ def test_summarize_prints_and_writes_a_logs_table_without_blender(tmp_path, caps
     assert "| coat | 3/4 | 75 % | 31.5 | 4000 |" in capsys.readouterr().out
     assert json.loads((tmp_path / "t.json").read_text())["coat"]["failures"] == ["seam gap 2.0 cm"]
     assert "| coat | 3/4 |" in (tmp_path / "t.md").read_text()
+
+
+def test_compare_pairs_two_logs_by_model_and_pose_and_names_what_was_fixed_and_broken(tmp_path, capsys):
+    from cloth_render.garments.__main__ import main
+
+    def row(i, key, passed, k=0):
+        return {"name": "coat", "key": f"{key}{i}-{k}", "models": f"coat-00{i}", "pose": "a_pose", "passed": passed,
+                "seconds": 30.0, "cached": False, "vertices": 4000, "failure": "" if passed else
+                f"coat-00{i} pose a_pose: seam gap 1.5 cm (max 1.0 cm)"}
+
+    # draw 0 fixed, draw 1 broken, draw 2 passes in both, draw 3 (twice: two bodies) fixed once, draw 4 only before
+    before = [row(0, "a", False), row(1, "a", True), row(2, "a", True), row(3, "a", False), row(3, "a", False, 1),
+              row(4, "a", True)]
+    after = [row(0, "b", True), row(1, "b", False), row(2, "b", True), row(3, "b", True), row(3, "b", False, 1)]
+    c = rates.compare(before, after)
+    assert (c["draws"], c["passed_before"], c["passed_after"]) == (5, 2, 3)
+    assert c["fixed"] == ["coat-000 a_pose", "coat-003 a_pose"]
+    assert c["broken"] == ["coat-001 a_pose: seam gap 1.5 cm (max 1.0 cm)"]
+    assert c["p_value"] == 1.0                        # 2 fixed against 1 broken: no evidence either way
+    assert rates.compare(before, before)["p_value"] == 1.0
+    many = rates.compare([row(i, "a", False) for i in range(9)], [row(i, "b", True) for i in range(9)])
+    assert many["p_value"] < 0.01                      # 9 fixed, none broken
+    for name, rows in (("before", before), ("after", after)):
+        (tmp_path / f"{name}.rows.jsonl").write_text("".join(json.dumps(r) + "\n" for r in rows))
+    assert main(["rates", "--compare", str(tmp_path / "before.rows.jsonl"), str(tmp_path / "after.rows.jsonl")]) == 0
+    out = capsys.readouterr().out
+    assert "5 draws in both logs: 2 passed before, 3 after; 2 fixed, 1 broken" in out and "broken: coat-001" in out
