@@ -172,7 +172,7 @@ class DrapeSection:
     start_relax_rounds: int = bounded(8, 0, 1000)  # welded start: push out of the body + relax, rounds
     cleanup_rounds: int = bounded(8, 0, 1000)     # after the pose: shorten long edges + push out of skin
     jitter_m: float = bounded(0.002, 0.0, 0.1)    # seed-driven start perturbation (the retry changes it)
-    retries: int = bounded(1, 0, 20)              # re-simulations with a new start jitter after failed gates
+    retries: int = bounded(2, 0, 20)              # re-simulations after failed gates (drape.py says how each differs)
     max_inside_fraction: float = bounded(0.005, 0.0, 1.0)
     max_seam_gap_m: float = bounded(0.01, 0.0, 1.0)
     max_stretch_p99: float = bounded(1.3, 1.0, 10.0)

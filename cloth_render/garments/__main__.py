@@ -146,8 +146,13 @@ def cmd_rates(a) -> int:
     draws = rates.plan(cat, a.types or cat.types, a.per_type, a.outfits, a.seed)
     if a.only:   # the same draws as the whole table's, for these types only (a fix to one type)
         draws = [d for d in draws if d.name in a.only]
+    kept = []
+    if a.retried:   # a change to the retries alone: only the draws that needed one are draped again
+        earlier = {k: r for f in a.retried for k, r in rates.read_log(Path(f)).items()}
+        draws, kept = rates.split_retried(draws, list(earlier.values()))
+        print(f"{len(kept)} rows kept (passed on the first attempt), {len(draws)} draws to drape again")
     rows_log = Path(a.out).with_suffix(".rows.jsonl") if a.out else None
-    report = rates.run(draws, s, n_frames, a.workers, rows_log, Path(a.resume) if a.resume else None)
+    report = rates.run(draws, s, n_frames, a.workers, rows_log, Path(a.resume) if a.resume else None, kept)
     for t, r in sorted(report.items()):
         for f in r["failures"]:
             print(f"{t}: {f}")
@@ -214,6 +219,10 @@ def main(argv=None) -> int:
     rt.add_argument("--resume", default="", metavar="ROWS_LOG",
                     help="reuse the rows of this log (e.g. a committed one from another machine) whose drape "
                     "key matches a draw; default: OUT.rows.jsonl")
+    rt.add_argument("--retried", nargs="+", default=[], metavar="ROWS_LOG",
+                    help="after a change to the retries alone: drape only the draws these logs of the same "
+                    "plan (an earlier checkout) retried or failed, and keep their rows of the draws that "
+                    "passed on the first attempt (the same simulation); draws the logs lack are skipped")
     rt.add_argument("--summarize", default="", metavar="ROWS_LOG",
                     help="print the table of a (partial) rows log and exit (writes --out if given)")
     rt.add_argument("--compare", nargs=2, default=None, metavar=("BEFORE", "AFTER"),

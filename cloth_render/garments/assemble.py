@@ -77,7 +77,8 @@ def covers_upper_body(spec: GarmentSpec) -> bool:
 
 def prepare_outfit(outfit: OutfitSpec, rest_body: np.ndarray, body_faces: np.ndarray,
                    resolution_m: float, clearance_m: float, layer_gap_m: float,
-                   skin_offset_m: float = 0.0, layer_spacing_m: float = 0.0) -> PreparedOutfit:
+                   skin_offset_m: float = 0.0, layer_spacing_m: float = 0.0,
+                   close_limbs: bool = False) -> PreparedOutfit:
     """The outfit's garments built, meshed and placed on the rest body, from the innermost out.
 
     A garment worn over tops or dresses is drafted for the body grown by layer_spacing_m (how
@@ -103,7 +104,7 @@ def prepare_outfit(outfit: OutfitSpec, rest_body: np.ndarray, body_faces: np.nda
         else:
             flat = build_flat(spec, m, drafted_offset)
             mesh = triangulate(flat, resolution_m * 100.0)
-            start = place(mesh, flat, m, slicer, surface, clearance_m, layer_gap_m, sections)
+            start = place(mesh, flat, m, slicer, surface, clearance_m, layer_gap_m, sections, close_limbs)
             groups = panel_groups_of(flat, mesh)
             rest = np.zeros((len(mesh.flat_cm), 3))
             rest[:, :2] = mesh.flat_cm / 100.0

@@ -19,7 +19,7 @@ the measurements behind every step:
      - how far a waistband sank down the body              <= max_band_slide_m
      - finite, no vertex flung away (explosion)
 A failing drape is simulated again with a new seed (start jitter) and longer sewing up to
-`retries` times;
+`retries` times, from the third attempt on with sleeves and legs started closed round the limbs;
 the result that is returned carries the last gate report and its reason.  Results (passing
 or not) are cached under cache_dir/<key[:2]>/<key>.npz, the key hashing outfit, body
 frames and faces, sim settings, seed, DRAPE_VERSION and the garment/cloth source code.
@@ -359,6 +359,12 @@ def detail_segments(flat) -> np.ndarray:
     return out
 
 
+# The seam left open after two sewing attempts is most often a sleeve's or trouser leg's hem
+# end: the limb's start tube is wide, the seam zips shut from the top and its hem end closes
+# last. The third attempt starts those tubes wrapped closed round the limb (placement.py).
+CLOSED_LIMBS_FROM = 2
+
+
 def drape(outfit: OutfitSpec, body_frames: np.ndarray, body_faces: np.ndarray, settings: DrapeSection | None = None,
           seed: int = 0, use_cache: bool = True) -> DrapeResult:
     """Sew, settle and pose the outfit on the body (frame 0 = rest pose, last = target).
@@ -386,6 +392,9 @@ def drape(outfit: OutfitSpec, body_frames: np.ndarray, body_faces: np.ndarray, s
     final, gates = None, None
     attempts = 1 + max(0, s.retries)
     for attempt in range(attempts):
+        if attempt == CLOSED_LIMBS_FROM:   # same meshes and seams, only the start differs
+            prep = prepare_outfit(outfit, body_frames[0], body_faces, s.resolution_m, s.clearance_m,
+                                  s.layer_gap_m, s.skin_offset_m, s.layer_spacing_m, close_limbs=True)
         # A retry sews longer as well as from a new jitter: a seam that rings on its springs
         # settles with time (docs/garments.md), one that sliding cloth drags open does not.
         sew_s = replace(s, sew_frames=s.sew_frames * (1 + attempt))

@@ -15,7 +15,7 @@ import numpy as np
 
 from cloth_render.garments.body import BodySurface
 from cloth_render.garments.flat import GarmentFlat, Placement
-from cloth_render.garments.measure import BodyMeasurements, Slicer, Tube, limb_section
+from cloth_render.garments.measure import BodyMeasurements, Slicer, Tube, girth_cm, limb_section
 from cloth_render.garments.triangulate import GarmentMesh
 
 ARMS = ("arm_l", "arm_r")
@@ -112,7 +112,7 @@ class TubeSections:
             lo, hi = pts.min(axis=0), pts.max(axis=0)
             c = np.array([0.5 * (lo[0] + hi[0]), 0.5 * (lo[1] + hi[1]), z])
             self.cache[key] = (c, np.array([1.0, 0, 0]), np.array([0, -1.0, 0]),
-                               0.5 * (hi[0] - lo[0]), 0.5 * (hi[1] - lo[1]))
+                               0.5 * (hi[0] - lo[0]), 0.5 * (hi[1] - lo[1]), girth_cm(pts) / 100.0)
         return self.cache[key]
 
     def limb(self, name: str, s: float) -> tuple[np.ndarray, np.ndarray, np.ndarray, float, float]:
@@ -126,18 +126,18 @@ class TubeSections:
             es = np.cross(u, ef)
             pts, _ = limb_section(self.sl, c, u, 0.09 if name.startswith("arm") else 0.14)
             if len(pts) >= 6:
-                rel = pts - c
-                a1 = float(np.abs(rel @ es).max())
-                a2 = float(np.abs(rel @ ef).max())
+                rel = np.stack([(pts - c) @ es, (pts - c) @ ef], axis=1)
+                a1, a2 = (float(a) for a in np.abs(rel).max(axis=0))
+                girth = girth_cm(rel) / 100.0
             else:
-                girth = self.body.upper_arm_cm if name.startswith("arm") else self.body.thigh_cm
-                a1 = a2 = girth / 100.0 / (2 * np.pi)
-            self.cache[key] = (c, es, ef, a1, a2)
+                girth = (self.body.upper_arm_cm if name.startswith("arm") else self.body.thigh_cm) / 100.0
+                a1 = a2 = girth / (2 * np.pi)
+            self.cache[key] = (c, es, ef, a1, a2, girth)
         return self.cache[key]
 
 
 def _place_panel(xy: np.ndarray, pl: Placement, body: BodyMeasurements, sec: TubeSections,
-                 clearance: float) -> np.ndarray:
+                 clearance: float, close_limbs: bool = False) -> np.ndarray:
     y_fold = np.minimum(xy[:, 1], pl.fold_above) if pl.fold_above is not None else xy[:, 1]
     width = _panel_width_m(xy, y_fold)
     share = pl.span_deg / 360.0
@@ -158,7 +158,21 @@ def _place_panel(xy: np.ndarray, pl: Placement, body: BodyMeasurements, sec: Tub
     a1 = _smooth_envelope(levels, np.array([sc[3] for sc in sections]) + clearance)
     a2 = _smooth_envelope(levels, np.array([sc[4] for sc in sections]) + clearance)
     w = np.array([width[rows_q == r].max() for r in levels]) / share
-    k = _smooth_envelope(levels, np.maximum(1.0, w / np.array([_perimeter(x, y) for x, y in zip(a1, a2)])))
+    perimeter = np.array([_perimeter(x, y) for x, y in zip(a1, a2)])
+    if pl.anchor in ARMS + LEGS and close_limbs:
+        # A sleeve or trouser leg narrower than the tube round its limb (a cuff or hem round the
+        # wrist or ankle: the tube is the bounding ellipse of the sections nearby plus the
+        # clearance) starts on a smaller tube so that it closes round the limb, down to the
+        # limb's girth plus half the clearance: wrapped on the full tube its hem corners start
+        # 6-13 cm apart, the sewing springs close the seam from the top down and can leave its
+        # hem end last, 1-3 cm open. Not the first start: on every draw it moved which outfits
+        # fail more than how many; it is the drape's last retry (docs/garments.md "Sleeves
+        # started open at the cuff").
+        inner = _smooth_envelope(levels, np.array([sc[5] for sc in sections])) + np.pi * clearance
+        ratio = np.maximum(w, inner) / perimeter
+        k = np.maximum(ratio, _smooth(levels, ratio))   # smooth, and no row wrapped over itself
+    else:
+        k = _smooth_envelope(levels, np.maximum(1.0, w / perimeter))
     centres = _smooth(levels, np.array([sc[0] for sc in sections]))
     for i, r in enumerate(levels):
         m = rows_q == r
@@ -179,14 +193,15 @@ def _place_panel(xy: np.ndarray, pl: Placement, body: BodyMeasurements, sec: Tub
 
 def place(mesh: GarmentMesh, flat: GarmentFlat, body: BodyMeasurements, slicer: Slicer,
           surface: BodySurface, clearance: float = 0.02, layer_gap: float = 0.012,
-          sections: TubeSections | None = None) -> np.ndarray:
-    """(N, 3) start positions in metres for every vertex of `mesh`."""
+          sections: TubeSections | None = None, close_limbs: bool = False) -> np.ndarray:
+    """(N, 3) start positions in metres for every vertex of `mesh` (close_limbs: sleeves and
+    trouser legs wrapped closed round their limb, _place_panel)."""
     sec = sections or TubeSections(body, slicer)
     out = np.zeros((len(mesh.flat_cm), 3))
     for pi, panel in enumerate(flat.panels):
         m = mesh.vertex_panel == pi
         clear = clearance + layer_gap * (panel.placement.layer + panel.facing)
-        out[m] = _place_panel(mesh.flat_cm[m], panel.placement, body, sec, clear)
+        out[m] = _place_panel(mesh.flat_cm[m], panel.placement, body, sec, clear, close_limbs)
     layer = np.array([flat.panels[i].placement.layer + flat.panels[i].facing for i in mesh.vertex_panel])
     for lv in np.unique(layer):
         m = layer == lv

@@ -71,12 +71,12 @@ def drape_one(d: Draw, s: DrapeSection, n_frames: int, logged: dict | None = Non
         return {**logged[key], "reused": True}
     t0 = time.perf_counter()
     res = drape(d.outfit, frames, model.faces, s, seed=d.seed)
-    return {"name": d.name, "key": key, "models": "+".join(g.model_id for g in d.outfit.garments),
+    return {"name": d.name, "key": key, "models": models_of(d),
             "pose": d.pose.name, "passed": bool(res.gates.passed),
             "seconds": round(time.perf_counter() - t0, 1), "cached": res.cached, "attempts": res.gates.attempts,
             "vertices": int(sum(len(g.vertices) for g in res.garments)),
             "failure": "" if res.gates.passed else
-            f"{'+'.join(g.model_id for g in d.outfit.garments)} pose {d.pose.name}: {res.gates.reason}"}
+            f"{models_of(d)} pose {d.pose.name}: {res.gates.reason}"}
 
 
 def read_log(path: Path) -> dict[str, dict]:
@@ -111,11 +111,35 @@ def _without_blender_script_paths() -> None:
     sys.path[:] = [p for p in sys.path if not (f"{os.sep}bpy{os.sep}" in p and f"{os.sep}scripts" in p)]
 
 
+def models_of(d: Draw) -> str:
+    return "+".join(g.model_id for g in d.outfit.garments)
+
+
+def split_retried(draws: list[Draw], rows: list[dict]) -> tuple[list[Draw], list[dict]]:
+    """The draws an earlier log of the same plan retried or failed (to drape again), and that
+    log's rows of the draws that passed on their first attempt (to keep). After a change to
+    the retries alone those rows stand: their first attempt is the same simulation and no
+    retry ran. Draws the log does not hold are left out of both."""
+    logged = _by_draw(rows)
+    seen: dict[tuple, int] = {}
+    redo, keep = [], []
+    for d in draws:
+        k = (models_of(d), d.pose.name)
+        seen[k] = seen.get(k, 0) + 1
+        r = logged.get(k + (seen[k],))
+        if r is not None and r["passed"] and r.get("attempts", 1) == 1:
+            keep.append(r)
+        elif r is not None:
+            redo.append(d)
+    return redo, keep
+
+
 def run(draws: list[Draw], s: DrapeSection, n_frames: int, workers: int = 1, rows_log: Path | None = None,
-        resume: Path | None = None) -> dict:
+        resume: Path | None = None, kept: list[dict] = ()) -> dict:
     """Drape every draw; `rows_log` gets one JSON line per finished drape (a partial report,
     rewritten from the start); rows of `resume` (a rows log, by default `rows_log` itself) whose
-    drape key matches a draw are taken from it instead of draped again."""
+    drape key matches a draw are taken from it instead of draped again. `kept` rows (of another
+    log, split_retried) go into the report and the log first, marked `kept`."""
     logged = read_log(resume if resume is not None else rows_log)
     rows = []
     if rows_log is not None:
@@ -130,6 +154,8 @@ def run(draws: list[Draw], s: DrapeSection, n_frames: int, workers: int = 1, row
             with open(rows_log, "a") as f:
                 f.write(json.dumps({k: v for k, v in r.items() if k != "reused"}) + "\n")
 
+    for r in kept:
+        done({**r, "kept": True})
     order = [draws[i] for i in round_robin(draws)]
     if workers <= 1:
         for d in tqdm(order, desc="drapes"):

@@ -139,3 +139,30 @@ def test_an_unsewn_attempt_is_retried_with_longer_sewing_and_no_pose_simulation(
     assert kinds == ["sew", "sew", "pose"]                    # the open attempt skipped its pose
     assert len(jobs[1].body_frames) == 2 * len(jobs[0].body_frames) == 2 * s.sew_frames
     assert r.gates.attempts == 2 and r.gates.max_seam_gap_m == 0.0
+
+
+def test_the_third_attempt_starts_sleeves_closed_round_the_arms(body, tmp_path, monkeypatch):
+    """Two attempts that leave a seam open (the widest is most often a cuff's end) -> the
+    third starts from a different placement: the sleeves wrapped closed round the forearms."""
+    from cloth_render.garments.templates import TEMPLATES
+
+    frames, faces = body
+    params = {k: lo for k, (lo, hi) in TEMPLATES["sweater"].PARAM_RANGES.items()}   # the tightest cuffs
+    sweater = OutfitSpec((GarmentSpec("sweater-test", "sweater", params, "cotton_jersey"),))
+    sews = []
+
+    def fake(job):   # sewing closes the seams on the third attempt only
+        x = np.array(job.start, np.float64)
+        if len(job.sew_pairs):
+            sews.append(x.copy())
+            for _ in range(10 if len(sews) == 3 else 0):   # corners are in several pairs
+                x[job.sew_pairs[:, 1]] = x[job.sew_pairs[:, 0]]
+            return {k: x for k in job.record}
+        return {len(job.body_frames) - 1: x}
+
+    monkeypatch.setattr(drape_mod, "simulate_cloth", fake)
+    r = drape(sweater, frames, faces, small(tmp_path, retries=2), seed=0, use_cache=False)
+    assert len(sews) == 3 and r.gates.attempts == 3 and r.gates.max_seam_gap_m == 0.0
+    moved = [np.linalg.norm(x - sews[0], axis=1) for x in sews[1:]]
+    assert moved[0].max() < 0.02                        # the second: the same start, a new jitter
+    assert moved[1].max() > 0.03                        # the third: sleeves started elsewhere

@@ -118,3 +118,21 @@ def test_compare_pairs_two_logs_by_model_and_pose_and_names_what_was_fixed_and_b
     assert main(["rates", "--compare", str(tmp_path / "before.rows.jsonl"), str(tmp_path / "after.rows.jsonl")]) == 0
     out = capsys.readouterr().out
     assert "5 draws in both logs: 2 passed before, 3 after; 2 fixed, 1 broken" in out and "broken: coat-001" in out
+
+
+def test_split_retried_keeps_first_attempt_passes_and_redrapes_the_rest_of_the_logged_draws():
+    cat = load_catalogue()
+    draws = rates.plan(cat, ["skirt", "tank"], 3, 0, seed=3)
+
+    def row(d, passed, attempts):
+        return {"name": d.name, "key": f"old-{id(d)}", "models": rates.models_of(d), "pose": d.pose.name,
+                "passed": passed, "attempts": attempts, "seconds": 30.0, "cached": False, "vertices": 900,
+                "failure": "" if passed else "seam gap 1.5 cm"}
+
+    # the log holds 5 of the 6 draws: first-attempt passes, a retry that passed, a failure
+    logged = [row(draws[0], True, 1), row(draws[1], True, 2), row(draws[2], False, 2), row(draws[3], True, 1),
+              row(draws[4], True, 1)]
+    redo, keep = rates.split_retried(draws, logged)
+    assert redo == [draws[1], draws[2]]                 # retried, passed or not: its retry is what changed
+    assert keep == [logged[0], logged[3], logged[4]]    # draws[5] is in no log: neither kept nor draped
+    assert rates.split_retried(draws, []) == ([], [])
