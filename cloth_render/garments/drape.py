@@ -47,7 +47,7 @@ from cloth_render.garments.fabrics import Fabric, load_fabrics
 from cloth_render.garments.fit import measured_fit
 from cloth_render.garments.gates import GateReport, GateThresholds, measure, weld
 from cloth_render.garments.spec import OutfitSpec
-from cloth_render.garments.start import resolve, welded_start
+from cloth_render.garments.start import clean_up as start_clean_up, welded_start
 from cloth_render.garments.templates import get_template
 from cloth_render.garments.welding import (
     WeldMap,
@@ -328,11 +328,12 @@ def clean_up(prep: PreparedOutfit, wm: WeldMap, final: np.ndarray, body: np.ndar
     Where the arm closes on the torso Blender's cloth gets caught between the two (or under
     the skin where the skinned body itself overlaps) and is dragged along, over-stretched.
     A few rounds of shortening over-long edges (short ones are left alone, so folds stay)
-    and pushing vertices out of the skin and out of the layer below release it.
+    and pushing vertices out of the skin and out of the layer below release it; the skin has
+    the last word (start.clean_up).
     """
     edges, lengths = flat_edge_lengths(wm, prep.faces, prep.rest)
-    return resolve(final, wm.faces, edges, lengths, BodySurface(body, body_faces), welded_layers(prep, wm),
-                   0.5 * s.skin_offset_m, 2.0 * s.self_distance_m, s.cleanup_rounds, stretch_only=True)
+    return start_clean_up(final, wm.faces, edges, lengths, BodySurface(body, body_faces), welded_layers(prep, wm),
+                          0.5 * s.skin_offset_m, 2.0 * s.self_distance_m, s.cleanup_rounds)
 
 
 def _result(prep: PreparedOutfit, final: np.ndarray, gates: GateReport, key: str) -> DrapeResult:

@@ -61,3 +61,15 @@ def resolve(x: np.ndarray, faces: np.ndarray, edges: np.ndarray, lengths: np.nda
         if multi:
             x = push_out_of_layers(x, faces, layer, layer_gap)
     return x
+
+
+def clean_up(x: np.ndarray, faces: np.ndarray, edges: np.ndarray, lengths: np.ndarray, body: BodySurface,
+             layer: np.ndarray, clearance: float, layer_gap: float, rounds: int = 8) -> np.ndarray:
+    """The clean-up of a posed garment (drape.clean_up): resolve's rounds with over-long edges
+    shortened only, then one last push out of the skin. A round ends pushing each outer layer
+    out of the one below along that garment's normal; where the layers are squeezed between
+    two parts of the body (an arm hanging against the torso) that is into the other part, and
+    cloth under the skin shows the skin through it, where cloth under cloth hardly shows."""
+    x = resolve(x, faces, edges, lengths, body, layer, clearance, layer_gap, rounds, stretch_only=True)
+    return body.push_out(x, clearance)
+

@@ -39,3 +39,27 @@ def test_welded_start_clears_the_body_and_keeps_lengths():
     assert sd.min() > 0.0075
     ratio = np.linalg.norm(start[e[:, 0]] - start[e[:, 1]], axis=1) / lengths
     assert np.abs(ratio - 1).max() < 0.03
+
+
+def test_clean_up_leaves_no_cloth_under_the_skin_where_layers_are_squeezed_against_an_arm():
+    # a torso (sphere r 0.2) with an arm (r 0.06) hanging against its side, 1 cm off it
+    vt, ft = shell(0.2, 4)
+    va, fa = shell(0.06, 3)
+    va[:, 0] += 0.27
+    body = BodySurface(np.vstack([vt, va]), np.vstack([ft, fa + len(vt)]))
+    # an inner garment 5 mm off the torso and an outer one just outside it, both under the arm
+    vi, fi = shell(0.205)
+    vo, fo = shell(0.207)
+    x = np.vstack([vi, vo])
+    faces = np.vstack([fi, fo + len(vi)])
+    layer = np.r_[np.zeros(len(vi), int), np.ones(len(vo), int)]
+    e = unique_edges(faces)
+    lengths = np.linalg.norm(x[e[:, 0]] - x[e[:, 1]], axis=1)
+    args = (x, faces, e, lengths, body, layer, 0.004, 0.008)
+    from cloth_render.garments.start import clean_up, resolve
+
+    squeezed = np.r_[np.zeros(len(vi), bool), vo[:, 0] > 0.19]   # outer-layer cloth under the arm
+    before, _ = body.signed_distance(resolve(*args, rounds=4, stretch_only=True)[squeezed])
+    after, _ = body.signed_distance(clean_up(*args, rounds=4)[squeezed])
+    assert before.min() < -0.002          # the layer push had the last word: into the arm
+    assert after.min() > 0.0035           # the skin has it: outside the arm and the torso
