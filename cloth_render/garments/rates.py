@@ -119,7 +119,8 @@ def split_retried(draws: list[Draw], rows: list[dict]) -> tuple[list[Draw], list
     """The draws an earlier log of the same plan retried or failed (to drape again), and that
     log's rows of the draws that passed on their first attempt (to keep). After a change to
     the retries alone those rows stand: their first attempt is the same simulation and no
-    retry ran. Draws the log does not hold are left out of both."""
+    retry ran (up to Blender's cloth not being bit-stable between machines, which can flip a
+    borderline draw: docs/garments.md). Draws the log does not hold are left out of both."""
     logged = _by_draw(rows)
     seen: dict[tuple, int] = {}
     redo, keep = [], []
