@@ -2,6 +2,7 @@
 catch a violation; no module reaches into another's private names; package roots stay small."""
 
 import ast
+import re
 import shutil
 import subprocess
 import sys
@@ -21,6 +22,21 @@ def lint(cwd: Path) -> subprocess.CompletedProcess:
     return subprocess.run(LINT, cwd=cwd, env=env, capture_output=True, text=True, timeout=300)
 
 
+def copy_tree(dest: Path) -> None:
+    for p in PACKAGES:
+        shutil.copytree(ROOT / p, dest / p, ignore=shutil.ignore_patterns("__pycache__"))
+    shutil.copy(ROOT / ".importlinter", dest / ".importlinter")
+
+
+def broken_section(stdout: str, contract: str) -> str:
+    """The report of one broken contract: from its heading to the next contract's heading."""
+    broken = stdout.split("Broken contracts", 1)[-1]
+    assert contract in broken, stdout
+    text = broken.split(contract, 1)[1]
+    heading = re.search(r"\n\n(.+)\n-{8,}\n", text)     # the next contract's name, underlined
+    return text[:heading.start()] if heading else text
+
+
 def test_contracts_hold():
     r = lint(ROOT)
     assert r.returncode == 0, r.stdout + r.stderr
@@ -36,9 +52,7 @@ def test_contracts_hold():
     ("cloth_render/dataset/passes.py", "from cloth_render.dataset import shards", "no import cycles"),
 ])
 def test_a_planted_violation_breaks_its_contract(tmp_path, target, line, contract):
-    for p in PACKAGES:
-        shutil.copytree(ROOT / p, tmp_path / p, ignore=shutil.ignore_patterns("__pycache__"))
-    shutil.copy(ROOT / ".importlinter", tmp_path / ".importlinter")
+    copy_tree(tmp_path)
     f = tmp_path / target
     f.write_text(f.read_text() + f"\n{line}  # planted by the test\n")
     r = lint(tmp_path)
@@ -47,20 +61,52 @@ def test_a_planted_violation_breaks_its_contract(tmp_path, target, line, contrac
     assert contract in broken, r.stdout
 
 
-def _project_modules() -> dict[str, Path]:
+BPY_CONTRACT = "bpy and mathutils are imported only inside cloth_render.blender"
+
+
+def test_import_bpy_planted_in_any_non_blender_module_breaks_the_bpy_contract(tmp_path):
+    """Every module on disk outside cloth_render.blender (package roots and __main__ files
+    included), each with `import bpy` appended: the bpy contract names every one of them, at the
+    planted line, and no Blender module."""
+    copy_tree(tmp_path)
+    planted = {}
+    for name, f in _project_modules(tmp_path).items():
+        if name == "cloth_render.blender" or name.startswith("cloth_render.blender."):
+            continue
+        text = f.read_text()
+        f.write_text(text + ("" if text.endswith("\n") or not text else "\n") + "import bpy  # planted by the test\n")
+        planted[name] = len(f.read_text().splitlines())
+    assert len(planted) > 150 and {"cloth_render", "cloth_render.pathargs", "cloth_render.scene.desc",
+                                   "train", "train.fit"} <= set(planted)
+    r = lint(tmp_path)
+    assert r.returncode == 1, r.stdout + r.stderr
+    report = broken_section(r.stdout, BPY_CONTRACT)
+    found = {m: int(n) for m, n in re.findall(r"-\s+([\w.]+) -> bpy \(l\.(\d+)\)", report)}
+    assert sorted(set(planted) - set(found)) == [], "planted imports the bpy contract let through"
+    assert found == planted
+
+
+def test_the_blender_package_may_import_bpy(tmp_path):
+    copy_tree(tmp_path)
+    for f in (tmp_path / "cloth_render/blender").rglob("*.py"):
+        f.write_text(f.read_text() + "\nimport bpy\nimport mathutils  # planted by the test\n")
+    r = lint(tmp_path)
+    assert r.returncode == 0 and "6 kept, 0 broken" in r.stdout, r.stdout + r.stderr
+
+
+def _project_modules(root: Path = ROOT) -> dict[str, Path]:
     out = {}
     for p in PACKAGES:
-        for f in (ROOT / p).rglob("*.py"):
-            parts = list(f.relative_to(ROOT).with_suffix("").parts)
+        for f in (root / p).rglob("*.py"):
+            parts = list(f.relative_to(root).with_suffix("").parts)
             if parts[-1] == "__init__":
                 parts = parts[:-1]
             out[".".join(parts)] = f
     return out
 
 
-def test_no_module_imports_another_modules_private_name():
-    modules = _project_modules()
-    files = list(modules.values()) + list((ROOT / "tests").rglob("*.py")) + list((ROOT / "benchmarks").glob("*.py"))
+def private_name_offences(files: list[Path], modules: dict[str, Path], root: Path = ROOT) -> list[str]:
+    """`from project.module import _name` and `alias._name` on an imported project module."""
     offences = []
     for f in files:
         tree = ast.parse(f.read_text())
@@ -69,7 +115,7 @@ def test_no_module_imports_another_modules_private_name():
             if isinstance(node, ast.ImportFrom) and node.module and node.module.split(".")[0] in PACKAGES:
                 for a in node.names:
                     if a.name.startswith("_") and not a.name.startswith("__"):
-                        offences.append(f"{f.relative_to(ROOT)}:{node.lineno}: from {node.module} import {a.name}")
+                        offences.append(f"{f.relative_to(root)}:{node.lineno}: from {node.module} import {a.name}")
                     if f"{node.module}.{a.name}" in modules:
                         aliases[a.asname or a.name] = f"{node.module}.{a.name}"
             elif isinstance(node, ast.Import):
@@ -79,8 +125,39 @@ def test_no_module_imports_another_modules_private_name():
         for node in ast.walk(tree):
             if (isinstance(node, ast.Attribute) and isinstance(node.value, ast.Name) and node.value.id in aliases
                     and node.attr.startswith("_") and not node.attr.startswith("__")):
-                offences.append(f"{f.relative_to(ROOT)}:{node.lineno}: {node.value.id}.{node.attr}")
+                offences.append(f"{f.relative_to(root)}:{node.lineno}: {node.value.id}.{node.attr}")
+    return offences
+
+
+def test_no_module_imports_another_modules_private_name():
+    modules = _project_modules()
+    files = list(modules.values()) + list((ROOT / "tests").rglob("*.py")) + list((ROOT / "benchmarks").glob("*.py"))
+    assert len(files) > 250
+    offences = private_name_offences(files, modules)
     assert not offences, "private names used across modules:\n" + "\n".join(offences)
+
+
+def test_the_private_name_scan_finds_planted_violations(tmp_path):
+    """Each way of reaching a private name, planted in a copy of a real module, is reported at its
+    line; dunder names and a module's own private names are not."""
+    copy_tree(tmp_path)
+    target = tmp_path / "train/evaluation/mit.py"
+    clean = target.read_text()
+    lines = ["from cloth_render.dataset.shards import _tar_info",          # a private function
+             "from cloth_render.dataset import exr as _e, shards as sh",   # modules under aliases
+             "import cloth_render.dataset.passes as ps",
+             "sh._private_helper()", "ps._TABLE", "_e._write",
+             "from cloth_render.dataset.shards import __all__",            # dunder: allowed
+             "sh.__name__", "_own = 1"]                                      # dunder, own name: allowed
+    target.write_text(clean + "\n" + "\n".join(lines) + "\n")
+    start = len(clean.splitlines()) + 2
+    got = private_name_offences([target], _project_modules(tmp_path), tmp_path)
+    rel = "train/evaluation/mit.py"
+    assert sorted(got) == sorted([f"{rel}:{start}: from cloth_render.dataset.shards import _tar_info",
+                                  f"{rel}:{start + 3}: sh._private_helper", f"{rel}:{start + 4}: ps._TABLE",
+                                  f"{rel}:{start + 5}: _e._write"]), got
+    target.write_text(clean)
+    assert private_name_offences([target], _project_modules(tmp_path), tmp_path) == []
 
 
 @pytest.mark.parametrize("package", PACKAGES)
