@@ -28,6 +28,6 @@ if [ -z "${CHROMIUM:-}" ] && [ ! -x /usr/bin/chromium ]; then
     DEBIAN_FRONTEND=noninteractive apt-get install -y -qq chromium >/dev/null
   else
     echo "note: no /usr/bin/chromium: the annotation page's browser tests will be skipped" \
-         "(install Debian's chromium package, or set CHROMIUM=/path/to/chromium)" >&2
+         "(they fail under CI=true; install Debian's chromium package, or set CHROMIUM=/path/to/chromium)" >&2
   fi
 fi

@@ -1,5 +1,8 @@
 import pytest
 
+# Under CI (CI=true: .ci/run) a skip for a missing declared dependency fails (tests/helpers/ci_skips.py).
+from tests.helpers.ci_skips import pytest_make_collect_report, pytest_runtest_makereport  # noqa: F401
+
 
 @pytest.fixture(scope="session")
 def reference_run(tmp_path_factory):

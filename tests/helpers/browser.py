@@ -2,7 +2,8 @@
 
 Playwright's own browser download cannot be used here (no internet beyond package registries), so
 the system Chromium is launched; as root it needs --no-sandbox. Without it the browser tests are
-skipped on a developer's machine and fail in CI (CI=true), where setup.sh must have installed it.
+skipped on a developer's machine and fail in CI (CI=true, tests/helpers/ci_skips.py), where setup.sh
+must have installed it. CHROMIUM, when set, is the only place looked at (as in setup.sh).
 """
 
 from __future__ import annotations
@@ -17,8 +18,9 @@ CHROMIUM_ARGS = ["--no-sandbox", "--headless", "--disable-gpu", "--disable-backg
 
 
 def chromium_path() -> str | None:
-    for p in (os.environ.get("CHROMIUM"), "/usr/bin/chromium", shutil.which("chromium"),
-              shutil.which("chromium-browser")):
+    if os.environ.get("CHROMIUM"):
+        return os.environ["CHROMIUM"] if os.path.exists(os.environ["CHROMIUM"]) else None
+    for p in ("/usr/bin/chromium", shutil.which("chromium"), shutil.which("chromium-browser")):
         if p and os.path.exists(p):
             return p
     return None
@@ -27,8 +29,7 @@ def chromium_path() -> str | None:
 def launch(playwright):
     path = chromium_path()
     if path is None:
-        msg = "no chromium (scripts/setup.sh installs Debian's package; or set CHROMIUM=/path/to/chromium)"
-        if os.environ.get("CI"):
-            pytest.fail(msg)
-        pytest.skip(msg)
+        where = f"CHROMIUM={os.environ['CHROMIUM']} does not exist" if os.environ.get("CHROMIUM") else "none found"
+        pytest.skip(f"no chromium ({where}; scripts/setup.sh installs Debian's package, or set "
+                    "CHROMIUM=/path/to/chromium)")
     return playwright.chromium.launch(executable_path=path, args=CHROMIUM_ARGS)
