@@ -22,6 +22,7 @@ from __future__ import annotations
 import os
 import struct
 import tempfile
+import time
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -73,9 +74,16 @@ def _set(obj, values: dict, what: str) -> None:
         setattr(obj, k, v)
 
 
-def simulate(job: ClothJob) -> dict[int, np.ndarray]:
-    """Run the job; -> {frame index: (N, 3) float32 cloth positions} for the recorded frames."""
+def simulate(job: ClothJob, timings: dict | None = None) -> dict[int, np.ndarray]:
+    """Run the job; -> {frame index: (N, 3) float32 cloth positions} for the recorded frames.
+
+    `timings` (optional) gets the wall seconds of building the scene ("build_s"), of every
+    frame ("frame_s", a list: the solver and collisions) and of the purge ("teardown_s"):
+    what benchmarks/drape_profile.py splits a drape's time by."""
     import bpy
+
+    clock = time.perf_counter
+    t_start = clock()
 
     n_frames = len(job.body_frames)
     record = set(job.record or (n_frames - 1,))
@@ -141,9 +149,14 @@ def simulate(job: ClothJob) -> dict[int, np.ndarray]:
         out: dict[int, np.ndarray] = {}
         buf = np.empty(len(job.start) * 3, np.float32)
         layer = scene.view_layers[0]
+        frame_s = []
+        if timings is not None:
+            timings["build_s"], timings["frame_s"] = clock() - t_start, frame_s
         with bpy.context.temp_override(scene=scene, view_layer=layer):
             for f in range(n_frames):
+                t_frame = clock()
                 scene.frame_set(f + 1)  # the cloth cache needs every frame, in order
+                frame_s.append(clock() - t_frame)
                 if f in record:
                     ev = cloth.evaluated_get(layer.depsgraph)
                     me = ev.to_mesh()
@@ -155,6 +168,7 @@ def simulate(job: ClothJob) -> dict[int, np.ndarray]:
                     out[f] = buf.reshape(-1, 3).copy()
         return out
     finally:
+        t_end = clock()
         for o in made_objects:
             bpy.data.objects.remove(o, do_unlink=True)
         for me in made_meshes:
@@ -167,3 +181,5 @@ def simulate(job: ClothJob) -> dict[int, np.ndarray]:
                 os.remove(path) if path == pc2 else os.rmdir(path)
             except OSError:
                 pass
+        if timings is not None:
+            timings["teardown_s"] = clock() - t_end

@@ -135,7 +135,7 @@ def read_srgb_image(path: Path) -> tuple[np.ndarray, np.ndarray]:
     return a, srgb8_to_linear(a)
 
 
-def _image_for(json_path: Path, a: ann_io.Annotation) -> Path:
+def image_for(json_path: Path, a: ann_io.Annotation) -> Path:
     if a.image:
         p = json_path.parent / a.image
         if not p.is_file():
@@ -195,7 +195,7 @@ def evaluate_edge_metric(path: Path, kind: str, methods: list[Method], cfg: metr
         else:
             key = item.stem
             a = ann_io.load(item)
-            srgb8, image = read_srgb_image(_image_for(item, a))
+            srgb8, image = read_srgb_image(image_for(item, a))
             masks = ann_io.masks(a, srgb8, str(item))
             valid = None
         for m in methods:
