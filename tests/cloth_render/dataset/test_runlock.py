@@ -6,6 +6,7 @@ import signal
 import socket
 import subprocess
 import sys
+import time
 
 import pytest
 
@@ -75,3 +76,46 @@ def test_a_reader_probing_does_not_make_a_coordinator_think_the_directory_is_bus
     finally:
         probes.kill()
         probes.wait()
+
+
+# The real reader probe (runlock.holder), with the instant it holds its shared lock stretched to
+# HOLD_S, as when the reader is descheduled between its two flock calls on a busy machine.
+SLOW_PROBE = """import fcntl, sys, time
+from cloth_render.dataset import runlock
+real = fcntl.flock
+def flock(fd, op):
+    real(fd, op)
+    if op & fcntl.LOCK_SH:
+        print('holding', flush=True)
+        time.sleep(float(sys.argv[2]))
+fcntl.flock = flock
+for _ in sys.stdin:
+    print('free' if runlock.holder(sys.argv[1]) is None else 'held', flush=True)
+"""
+HOLD_S = 0.3
+
+
+def test_a_coordinator_starting_while_a_reader_holds_the_probe_waits_it_out(tmp_path):
+    out = tmp_path / "out"
+    lock = runlock.RunLock(out)
+    lock.acquire(runlock.Holder.me())
+    lock.release()
+    probe = subprocess.Popen([sys.executable, "-c", SLOW_PROBE, str(out), str(HOLD_S)], cwd=ROOT, text=True,
+                             stdin=subprocess.PIPE, stdout=subprocess.PIPE, env=dict(os.environ, PYTHONPATH=str(ROOT)))
+    try:
+        waited = []
+        for _ in range(3):
+            probe.stdin.write("probe\n")
+            probe.stdin.flush()
+            assert probe.stdout.readline().strip() == "holding"     # the reader holds LOCK_SH now
+            t0 = time.monotonic()
+            lock = runlock.RunLock(out)
+            assert lock.acquire(runlock.Holder.me()) is None        # not "in use by another generate run"
+            waited.append(time.monotonic() - t0)
+            lock.release()
+            assert probe.stdout.readline().strip() == "free"
+        assert len(waited) == 3 and min(waited) > HOLD_S / 3, waited   # it really met the reader's lock
+        assert max(waited) < runlock.BUSY_RETRY_S, waited
+    finally:
+        probe.kill()
+        probe.wait()
