@@ -103,6 +103,37 @@ def test_relight_rendered_sample_on_true_normals_fits_its_sh_light_and_takes_jso
     np.testing.assert_allclose(same, ef.passes()[ef.Pass.IMAGE], atol=3e-3)
 
 
+def test_relight_rendered_sample_takes_the_light_it_is_given(tmp_path, capsys):
+    """Relit under a light other than its own, the sample must show that light: against the analytic
+    sphere (its albedo times the new light's SH shading on the true normals), not its own image."""
+    run_dir = ef.write_run(tmp_path / "run")
+    n, ball, _ = ef.sphere()
+    under = np.outer((0.9, 1.0, 1.1), sh.directional((0.6, -0.4, 0.7), 0.2))   # lower right, cooler
+    sh.save_json(tmp_path / "under.sh.json", under)
+    rc, _, err = run(capsys, "relight", run_dir, "--seg", "2", "--method", "ground-truth", "--normals",
+                     "ground-truth", "--light", tmp_path / "under.sh.json", "--light", "top", "--light", "left",
+                     "--out", tmp_path / "o")
+    assert rc == 0, err
+    p = ef.passes()
+    albedo, image = p[ef.Pass.ALBEDO], p[ef.Pass.IMAGE]
+    relit = exr.decode(tmp_path / "o" / f"{ef.KEY}.relight-under.sh.exr", RGB)
+    expect = albedo * np.maximum(sh.shade(n, under), 0.0)
+    np.testing.assert_allclose(relit[ball], expect[ball], atol=2e-3)
+    np.testing.assert_allclose(relit[~ball], image[~ball], atol=1e-3)               # outside the mask: the photo
+    assert np.abs(relit[ball] - image[ball]).max() > 0.3                              # ...inside, a new light
+    # A preset keeps the sample's colour and mean shading and takes its own direction: the relit
+    # shading is the preset's grey SH shading times one constant per channel.
+    mean_shading = p[ef.Pass.SHADING][ball].mean()
+    for name in ("top", "left"):
+        s = exr.decode(tmp_path / "o" / f"{ef.KEY}.relight-{name}.exr", RGB)[ball] / albedo[ball]
+        grey = np.maximum(sh.shade(n, sh.preset(name)), 0.0)[ball]
+        lit = grey > 0.05 * grey.max()
+        assert lit.sum() > 0.8 * ball.sum()
+        ratio = s[lit] / grey[lit][:, None]
+        assert (ratio.std(0) / ratio.mean(0)).max() < 0.01, (name, ratio.std(0) / ratio.mean(0))
+        assert abs(s.mean() / mean_shading - 1) < 0.01, name
+
+
 @pytest.mark.parametrize("case, expect", [
     ("small-mask", r"--mask .*small\.png: mask is 24x48 but .*ball\.png is 48x48"),
     ("empty-mask", r"--mask .*empty\.png: the mask selects no pixel"),
