@@ -31,16 +31,25 @@ def log_rms(a, b):
     return float(np.sqrt(np.mean((np.log(np.maximum(a, 1e-4)) - np.log(b)) ** 2)))
 
 
-def test_stored_triple_keeps_the_identity_and_noisy_passes_are_cycles_own():
-    passes, _ = noisy_plane()
+def test_stored_triple_is_the_true_shading_and_noisy_passes_are_cycles_own():
+    """The stored triple against the plane's analytic light (not against image / albedo, which
+    holds for any shading the code picks): labels within a few % of the truth, noise cut >10x."""
+    passes, truth = noisy_plane()
     out = denoise.apply(passes).passes
-    np.testing.assert_array_equal(out[Pass.IMAGE], out[Pass.ALBEDO] * out[Pass.SHADING])
     assert np.isfinite(out[Pass.SHADING]).all() and (out[Pass.SHADING] > 0).all()
     np.testing.assert_array_equal(out[Pass.SHADING_NOISY], passes[Pass.SHADING])
     np.testing.assert_array_equal(out[Pass.IMAGE_NOISY], passes[Pass.IMAGE])
-    img, alb, shd = intrinsics.for_storage(out[Pass.IMAGE], out[Pass.ALBEDO], out[Pass.SHADING], "half")
+    np.testing.assert_array_equal(out[Pass.ALBEDO], passes[Pass.ALBEDO])
+    img, alb, shd = (a.astype(np.float32) for a in
+                     intrinsics.for_storage(out[Pass.IMAGE], out[Pass.ALBEDO], out[Pass.SHADING], "half"))
+    inner = (slice(4, -4), slice(4, -4))
+    for label, reference in ((shd, truth), (img, passes[Pass.ALBEDO] * truth)):
+        ratio = label[inner] / reference[inner]
+        assert ratio.size == (H - 8) * (W - 8) * 3
+        assert abs(float(np.median(ratio)) - 1.0) < 0.02 and np.percentile(np.abs(ratio - 1.0), 99) < 0.12
+        assert log_rms(label[inner], reference[inner]) < log_rms(passes[Pass.SHADING][inner], truth[inner]) / 10
     rep = intrinsics.check(img, alb, shd, passes[Pass.ALPHA])
-    assert rep.ok, rep.reason()
+    assert rep.ok and rep.n_foreground == H * W, rep.reason()
 
 
 @pytest.mark.parametrize("source", denoise.SOURCES)
