@@ -100,11 +100,15 @@ def test_denoised_plane_under_one_point_light_keeps_its_analytic_shading():
     pytest.importorskip("pyoidn")
     lighting = LightingSpec(0.0, 0.0, 0.0, (PointLight(LIGHT, POWER, 0.0, 0.0),))
     out = render([plane()], lighting, top_down(), samples=4)
-    d, _ = denoised_and_stored(out)
-    # OIDN does not keep a grey input exactly grey (~1 % chroma inside): every channel must
-    # match the analytic shading on its own.
+    d, (img, alb, shd) = denoised_and_stored(out)
+    # The identity above holds for any shading (the stored one is image / albedo): what was stored
+    # must be the analytic light itself. OIDN does not keep a grey input exactly grey (~1 % chroma
+    # inside): every channel must match it on its own.
     for c in range(3):
         assert_analytic_point_light_shading(d[Pass.SHADING], c)
+        assert_analytic_point_light_shading(shd.astype(np.float32), c)
+        assert_analytic_point_light_shading(img.astype(np.float32) / 0.5, c)     # the grey plane's albedo
+    np.testing.assert_allclose(alb.astype(np.float32)[4:-4, 4:-4], 0.5, rtol=1e-3)
 
 
 def test_denoised_shading_has_no_step_at_a_sharp_albedo_edge():
