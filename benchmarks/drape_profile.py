@@ -16,7 +16,8 @@ same sewn garment with changed settings: `drape.<field>` (DrapeSection, also cha
 schedule), `cloth.<attr>` / `collision.<attr>` / `body.<attr>` (Blender's cloth, cloth
 collision and body collision settings). Its seconds and its gates are printed beside the base:
 the difference is what that part costs (e.g. self-collision, body collision).
-Timings are only comparable within one run on an otherwise idle machine.
+Wall seconds are only comparable within one run on an otherwise idle machine; CPU seconds
+(`*_cpu_s`) hold up better when other jobs share the cores.
 """
 
 from __future__ import annotations
@@ -80,7 +81,8 @@ def pose_phase(prep, wm, sewn, frames, faces, s, extra: dict):
     f = sim["frame_s"]
     t.update(settle_s=sum(f[:n_settle]), transition_s=sum(f[n_settle:n_settle + n_trans]),
              hold_s=sum(f[n_settle + n_trans:]), pose_build_s=sim["build_s"], pose_teardown_s=sim["teardown_s"],
-             pose_wall_s=sim["wall_s"], pose_threads=sim["cpu_s"] / max(sim["wall_s"], 1e-9))
+             pose_wall_s=sim["wall_s"], pose_cpu_s=sim["cpu_s"],
+             pose_threads=sim["cpu_s"] / max(sim["wall_s"], 1e-9), collider_faces=len(job.body_faces))
     t0 = time.perf_counter()
     final = out[max(out)]
     if s.cleanup_rounds > 0:
@@ -111,7 +113,7 @@ def profile_draw(d, s, n_frames: int, variants: list[tuple[str, dict]]) -> dict:
     t0 = time.perf_counter()
     sewn = dr.best_sewn(sew_out, prep.sew_pairs)
     row.update(sew_s=sum(sim["frame_s"]), sew_build_s=sim["build_s"], sew_teardown_s=sim["teardown_s"],
-               sew_wall_s=sim["wall_s"], sew_threads=sim["cpu_s"] / max(sim["wall_s"], 1e-9),
+               sew_wall_s=sim["wall_s"], sew_cpu_s=sim["cpu_s"], sew_threads=sim["cpu_s"] / max(sim["wall_s"], 1e-9),
                sew_gap_m=dr.max_gap(sewn, prep.sew_pairs), best_sewn_s=time.perf_counter() - t0)
     t, gates, base_final = pose_phase(prep, wm, sewn, frames, faces, s, {})
     row.update(t, passed=bool(gates.passed), failure=gates.reason)
@@ -119,7 +121,8 @@ def profile_draw(d, s, n_frames: int, variants: list[tuple[str, dict]]) -> dict:
     for name, extra in variants:
         vt, vg, vfinal = pose_phase(prep, wm, sewn, frames, faces, s, extra)
         shift = np.linalg.norm(vfinal - base_final, axis=1)
-        row["variants"][name] = {"pose_wall_s": vt["pose_wall_s"], "passed": bool(vg.passed), "failure": vg.reason,
+        row["variants"][name] = {"pose_wall_s": vt["pose_wall_s"], "pose_cpu_s": vt["pose_cpu_s"],
+                                 "collider_faces": vt["collider_faces"], "passed": bool(vg.passed), "failure": vg.reason,
                                  "shift_p50_m": float(np.median(shift)), "shift_p95_m": float(np.quantile(shift, 0.95))}
     return row
 
