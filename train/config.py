@@ -62,6 +62,9 @@ class DataConfig:
     batch_dtype: Literal["float16", "float32"] = "float16"
     real_images: Optional[str] = None      # folder of {I_real} crops (see docs/training.md)
     real_shading: Optional[str] = None     # folder of {S_real} grey shading crops
+    # {S_real} crops whose mean linear luminance in the mask is below this are left out: in a
+    # near-black garment an 8-bit JPEG carries JPEG noise, not shading (docs/training.md). 0: all.
+    real_shading_min_luminance: float = bounded(0.0, 0.0, 1.0)
 
 
 @dataclass(frozen=True)

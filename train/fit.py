@@ -77,6 +77,8 @@ def real_streams(cfg, rt: Runtime, start_step: int) -> dict:
     dc = cfg.data
     real = real_sets.FolderSet(dc.real_images) if dc.real_images else None
     shading = real_sets.FolderSet(dc.real_shading) if dc.real_shading else None
+    if shading is not None and dc.real_shading_min_luminance > 0:
+        shading = real_sets.bright_subset(shading, dc.real_shading_min_luminance)
     seed = cfg.run.seed
     if real is not None:
         out["real"] = real_sets.real_loader(real, dc, False, seed, REAL_STREAMS["real"], rt.rank, start_step)

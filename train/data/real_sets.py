@@ -91,6 +91,22 @@ def textured_subset(real_images: FolderSet, real_shading: FolderSet | None) -> F
     return real_images.subset(ids)
 
 
+def mean_luminance(folder: FolderSet, i: int) -> float:
+    """Mean linear luminance (Rec. 709 Y) of crop i inside its mask."""
+    rgb, m = folder.read(i)
+    y = rgb @ np.asarray([0.2126, 0.7152, 0.0722], np.float32)
+    return float(y.sum() / max(float(m.sum()), 1e-6))
+
+
+def bright_subset(folder: FolderSet, min_luminance: float) -> FolderSet:
+    """The crops whose mean linear luminance is at least `min_luminance` (data.real_shading_min_luminance)."""
+    ids = [i for k, i in enumerate(folder.ids) if mean_luminance(folder, k) >= min_luminance]
+    if not ids:
+        raise DataError(f"{folder.root}: no crop has a mean linear luminance >= {min_luminance} "
+                        f"(data.real_shading_min_luminance); lower it or use a brighter {{S_real}}")
+    return folder.subset(ids)
+
+
 class RealCrops(Dataset):
     """Items are (index, step, slot); augmentation is drawn from rng(seed, stream, rank, step, slot)."""
 

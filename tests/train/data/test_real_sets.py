@@ -82,3 +82,18 @@ def test_real_batches_are_a_function_of_the_step(real_dirs):
     assert ((first[0]["image"] > 0) <= (first[0]["mask"] > 0)).all()   # nothing outside the mask
     grey = next(real_sets.real_loader(i_set, cfg, True, seed=5, stream=1))
     assert grey["image"].shape == (3, 1, 8, 8)
+
+
+def test_bright_subset_drops_near_black_shading_crops_and_says_which_setting_emptied_it(real_dirs):
+    s_dir = real_dirs[1]
+    mask = np.zeros((10, 6), np.uint8)
+    mask[2:8, 1:5] = 255
+    Image.fromarray(np.where(mask > 0, 655, 0).astype(np.uint16)).save(s_dir / "d.png")   # Y = 0.01
+    _png(s_dir / "d.mask.png", mask)
+    s_set = real_sets.FolderSet(s_dir)
+    assert real_sets.mean_luminance(s_set, 0) == pytest.approx(0.5, abs=1e-3)
+    assert real_sets.mean_luminance(s_set, 1) == pytest.approx(0.01, abs=1e-3)   # the mask's mean, not the crop's
+    assert real_sets.bright_subset(s_set, 0.02).ids == ["a"]
+    assert real_sets.bright_subset(s_set, 0.005).ids == ["a", "d"]
+    with pytest.raises(DataError, match="real_shading_min_luminance"):
+        real_sets.bright_subset(s_set, 0.9)
