@@ -27,6 +27,11 @@ DEFAULT_CONFIG = PROJECT_ROOT / "pipelines" / "clointrinsics.yaml"
 @dataclass(frozen=True)
 class RunSection:
     seed: int = bounded(0, 0)
+    # Bodies, poses and outfits are drawn from this seed instead of `seed` (None: `seed`). A
+    # second dataset with the first one's drape_seed, drape settings and renders_per_drape
+    # draws the same drapes and reads them from drape.cache_dir instead of simulating; its
+    # textures, lights and cameras still come from its own `seed`.
+    drape_seed: Optional[int] = None
     n: int = bounded(8, 1, 10_000_000)
     shard_size: int = bounded(8, 1, 100_000)
     # Renders that share one simulated drape (different textures, lights, cameras).

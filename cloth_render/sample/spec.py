@@ -121,7 +121,8 @@ def group_of(cfg: RunConfig, index: int) -> int:
 
 
 def draw_drape(cfg: RunConfig, libs: Libraries, group: int, attempt: int = 0) -> DrapeSpec:
-    seed = seeding.derive_seed(cfg.run.seed, "drape", group, attempt)
+    base = cfg.run.seed if cfg.run.drape_seed is None else cfg.run.drape_seed
+    seed = seeding.derive_seed(base, "drape", group, attempt)
     body = draw_body(seeding.rng(seed, "body"), libs.bodies)
     # Self-intersecting poses are repaired (limb eased towards rest) or redrawn, deterministically.
     from cloth_render.avatars.fit import (

@@ -37,6 +37,19 @@ def test_another_run_seed_changes_everything(smoke_setup):
     assert a.drape.body != b.drape.body and a.variant.lighting != b.variant.lighting
 
 
+def test_a_shared_drape_seed_draws_the_same_drapes_under_new_textures_lights_and_cameras(smoke_setup):
+    cfg, libs = smoke_setup
+    first = config.load(config.PROJECT_ROOT / "pipelines/smoke.yaml", {"run.drape_seed": 77})
+    second = config.load(config.PROJECT_ROOT / "pipelines/smoke.yaml", {"run.seed": cfg.run.seed + 1,
+                                                                         "run.drape_seed": 77})
+    a = draw_sample(first, libs, "r", 3, _groups(first, libs, 3))
+    b = draw_sample(second, libs, "r", 3, _groups(second, libs, 3))
+    assert a.drape == b.drape                         # same body, pose, outfit and sim seed: one drape key
+    assert a.variant.lighting != b.variant.lighting and a.variant.camera != b.variant.camera
+    plain = draw_sample(cfg, libs, "r", 3, _groups(cfg, libs, 3))
+    assert plain.drape.body != a.drape.body           # drape_seed is used, not ignored
+
+
 def test_a_retry_attempt_redraws_only_its_part(smoke_setup):
     cfg, libs = smoke_setup
     g = _groups(cfg, libs, 2)
