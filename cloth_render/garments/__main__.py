@@ -109,14 +109,16 @@ def cmd_check(a) -> int:
     return 1 if failures else 0
 
 
-def _rate_settings(a):
+def rate_settings(a):
     """Drape settings and transition frames: a pipeline config's drape section, or the flags."""
     from dataclasses import replace
 
     from cloth_render.config import DrapeSection, load
 
+    if a.set and not a.config:
+        raise SystemExit("error: rates --set needs --config (it overrides that pipeline's settings)")
     if a.config:
-        cfg = load(a.config)
+        cfg = load(a.config, a.set)
         retries = cfg.drape.retries if a.retries is None else a.retries   # the generator's, unless asked
         return replace(cfg.drape, cache_dir=Path(a.cache_dir), retries=retries), cfg.drape.transition_frames
     return DrapeSection(resolution_m=a.resolution, cache_dir=Path(a.cache_dir), retries=a.retries or 0), a.frames
@@ -142,7 +144,7 @@ def cmd_rates(a) -> int:
             rates.write(report, Path(a.out))
         return 0
     cat = load_catalogue(a.manifest, a.fabrics)
-    s, n_frames = _rate_settings(a)
+    s, n_frames = rate_settings(a)
     draws = rates.plan(cat, a.types or cat.types, a.per_type, a.outfits, a.seed)
     if a.only:   # the same draws as the whole table's, for these types only (a fix to one type)
         draws = [d for d in draws if d.name in a.only]
@@ -212,6 +214,9 @@ def main(argv=None) -> int:
                          "instead of single garments per type")
     rt.add_argument("--config", default="", help="take sim settings and transition frames from this pipeline "
                                                  "YAML's drape section (e.g. pipelines/smoke.yaml)")
+    rt.add_argument("--set", action="append", default=[], metavar="drape.KEY=VALUE",
+                    help="override a --config setting, e.g. --set drape.quality_steps=3 (repeatable): "
+                         "the same draws under other sim settings")
     rt.add_argument("--cache-dir", default=".cache/drapes")
     rt.add_argument("--seed", type=int, default=0)
     rt.add_argument("--out", default="", help="JSON report path (a Markdown table is written beside it, "

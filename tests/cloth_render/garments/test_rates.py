@@ -136,3 +136,19 @@ def test_split_retried_keeps_first_attempt_passes_and_redrapes_the_rest_of_the_l
     assert redo == [draws[1], draws[2]]                 # retried, passed or not: its retry is what changed
     assert keep == [logged[0], logged[3], logged[4]]    # draws[5] is in no log: neither kept nor draped
     assert rates.split_retried(draws, []) == ([], [])
+
+
+def test_set_overrides_the_configs_sim_settings_and_needs_a_config(tmp_path):
+    from argparse import Namespace
+
+    from cloth_render.config import PROJECT_ROOT
+    from cloth_render.garments.__main__ import rate_settings
+
+    base = dict(config=str(PROJECT_ROOT / "pipelines/clointrinsics.yaml"), retries=None,
+                cache_dir=str(tmp_path), resolution=0.025, frames=20)
+    plain, n = rate_settings(Namespace(**base, set=[]))
+    fast, n_fast = rate_settings(Namespace(**base, set=["drape.quality_steps=3", "drape.collision_quality=2"]))
+    assert (fast.quality_steps, fast.collision_quality) == (3, 2) != (plain.quality_steps, plain.collision_quality)
+    assert fast.settle_frames == plain.settle_frames and n == n_fast
+    with pytest.raises(SystemExit, match="--set needs --config"):
+        rate_settings(Namespace(**{**base, "config": ""}, set=["drape.quality_steps=3"]))
