@@ -88,7 +88,10 @@ def test_exploded_drape_is_rejected_logged_and_replaced(ref, tmp_path):
     assert r.returncode == 0, r.stdout + r.stderr
     rejected = [e for e in events(tmp_path / "out") if e["event"] == "drape_rejected"]
     assert rejected and rejected[0]["attempt"] == 0 and "non-finite" in rejected[0]["reason"]
-    for key, members in dataset(tmp_path / "out").items():
+    data = dataset(tmp_path / "out")
+    assert len(data) == 2, sorted(data)              # both samples of the group, on the replacement drape
+    assert exactly_once(tmp_path / "out") == 2       # ...and none rejected
+    for key, members in data.items():
         s = shards.decode_sample(key, members)
         assert s.meta["spec"]["drape"]["attempt"] >= 1
         assert all(np.isfinite(a).all() for a in s.passes.values())
@@ -130,14 +133,20 @@ def test_full_disk_stops_cleanly_and_resumes_after_space_is_freed(ref, small_dis
     assert "No space left on device" in r.stderr and "resume" in r.stderr
     assert "Traceback" not in r.stderr
     published = shards.shard_paths(small_disk / "out")
+    # the disk has room for one shard and its staging, not for two: one is published
+    assert len(published) == 1, published
+    checked = 0
     for path in published:          # what is visible is complete: the reference's very pixels
         got, want = dict(shards.iter_shard(path)), dict(shards.iter_shard(out / "shards" / path.name))
         assert sorted(got) == sorted(want)
         for key in want:
             assert {m: b for m, b in got[key].items() if not m.endswith(".json")} == \
                    {m: b for m, b in want[key].items() if not m.endswith(".json")}
+            checked += 1
+    assert checked == 2             # shard_size 2
     assert not list((small_disk / "out").rglob(".*.tmp-*"))
     before = {p.name: p.read_bytes() for p in published}
+    assert len(before) == 1
     subprocess.run(["mount", "-o", "remount,size=8m", str(small_disk)], check=True)
     r = generate(small_disk / "out", 4, cache=cache)
     assert r.returncode == 0, r.stdout + r.stderr

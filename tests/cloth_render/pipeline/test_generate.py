@@ -146,6 +146,12 @@ def test_a_dress_renders(tmp_path):
         assert_cycles_identity(s)
 
 
+def log_errors(a, b, fg):
+    """Per foreground pixel and channel: log(a / b), both floored at 1e-4."""
+    a, b = (np.maximum(np.asarray(x, np.float32)[fg], 1e-4) for x in (a, b))
+    return np.log(a / b)
+
+
 def test_denoised_run_records_the_mode_keeps_the_identity_and_the_noisy_passes(reference, tmp_path):
     pytest.importorskip("pyoidn")
     from cloth_render.dataset import validate
@@ -157,9 +163,18 @@ def test_denoised_run_records_the_mode_keeps_the_identity_and_the_noisy_passes(r
     assert r.returncode == 0, r.stdout + r.stderr
     problems, _ = validate.validate(out, progress=False)
     assert not problems, problems
-    # Keys carry the run id (the config hash, which the denoise mode changes): match by index.
+    # The independent reference: the same four samples (same seeds, same cached drapes) rendered
+    # by Cycles at 64 spp, not denoised. Keys carry the run id (the config hash, which the denoise
+    # mode and the sample count change): match by index.
+    high = tmp_path / "high"
+    r = generate(high, 4, "--samples", "64", cache=cache)
+    assert r.returncode == 0, r.stdout + r.stderr
     ref = {k.split("-")[-1]: shards.decode_sample(k, m) for k, m in dataset(ref_out).items()}
-    for key, members in dataset(out).items():
+    hi = {k.split("-")[-1]: shards.decode_sample(k, m) for k, m in dataset(high).items()}
+    got = dataset(out)
+    assert len(got) == len(ref) == len(hi) == 4 and set(k.split("-")[-1] for k in got) == set(hi)
+    errors = {"denoised": [], "noisy": []}
+    for key, members in got.items():
         s = shards.decode_sample(key, members)
         p = s.passes
         assert s.meta["spec"]["render"]["denoise"] == "shading" and s.meta["seconds"]["denoise"] > 0
@@ -173,3 +188,18 @@ def test_denoised_run_records_the_mode_keeps_the_identity_and_the_noisy_passes(r
         np.testing.assert_array_equal(p[Pass.ALBEDO], plain[Pass.ALBEDO])
         assert not np.array_equal(p[Pass.SHADING], plain[Pass.SHADING])
         assert ref[key.split("-")[-1]].meta["spec"]["render"]["denoise"] == "none"
+        # ...and the label is nearer the 64-spp shading than Cycles' own 2-spp one, with no bias.
+        # Covered pixels whose albedo both renders agree on (antialiased edges move with the spp).
+        h = hi[key.split("-")[-1]].passes
+        same = np.abs(p[Pass.ALBEDO].astype(np.float32) - h[Pass.ALBEDO].astype(np.float32)).max(-1) < 0.01
+        fg = (p[Pass.ALPHA] > 0.999) & (h[Pass.ALPHA] > 0.999) & same
+        assert fg.sum() > 300, fg.sum()
+        errors["denoised"].append(log_errors(p[Pass.SHADING], h[Pass.SHADING], fg))
+        errors["noisy"].append(log_errors(p[Pass.SHADING_NOISY], h[Pass.SHADING], fg))
+    assert len(errors["denoised"]) == 4
+    d, noisy = np.concatenate(errors["denoised"]), np.concatenate(errors["noisy"])
+    rms = {k: float(np.sqrt(np.mean(v ** 2))) for k, v in (("denoised", d), ("noisy", noisy))}
+    bias = float(np.median(d))
+    print(f"log-rms vs 64 spp: {rms}; median log ratio of the label {bias:+.4f}")
+    assert rms["denoised"] < 0.5 * rms["noisy"], rms      # measured: 0.24 against 1.14
+    assert abs(bias) < 0.06, bias                         # measured: +0.008
