@@ -113,7 +113,8 @@ def release_models(plan: stages.Plan, dest: Path, results: Path) -> None:
     for m in plan.cfg.train.models:
         ckpt = stages.checkpoint_of(plan.out, m)
         if ckpt.exists():
-            files[m] = release.export(ckpt, dest / f"{m}-{tag}.pt", {"model": m, "experiment": str(plan.out)})
+            files[m] = release.export(ckpt, dest / f"{m}-{tag}.pt", {"model": m, "experiment": str(plan.out),
+                                                                   "input_size": stages.chosen_max_side(plan)})
     link = f"[{results.name}]({os.path.relpath(results.resolve(), dest.resolve())})"
     (dest / "README.md").write_text(report.model_card(plan, files, link))
     print(f"wrote {', '.join(str(f) for f in files.values())} and {dest / 'README.md'}")

@@ -41,10 +41,15 @@ class Predictor:
     @classmethod
     def from_checkpoint(cls, path: str | Path, device: str | torch.device | None = None,
                         bf16: bool = False, max_side: int | None = None) -> "Predictor":
-        """A train.fit checkpoint or a released weights file (models/, train/model/release.py)."""
+        """A train.fit checkpoint or a released weights file (models/, train/model/release.py).
+
+        max_side None: the size the release file says the model runs at (`meta.input_size`,
+        picked on validation photos when it was released), else full size; 0: full size."""
         dev = pick_device("auto") if device is None else torch.device(device)
-        net, _, _ = release.load_generator(path)
-        return cls(net, dev, bf16, max_side)
+        net, _, meta = release.load_generator(path)
+        if max_side is None:
+            max_side = release.input_size(meta)
+        return cls(net, dev, bf16, max_side or None)
 
     @torch.inference_mode()
     def __call__(self, image: np.ndarray, mask: np.ndarray | None = None) -> tuple[np.ndarray, np.ndarray]:
@@ -98,7 +103,9 @@ def main(argv=None) -> int:
     p.add_argument("--out", type=Path, required=True, help="output folder")
     p.add_argument("--linear", action="store_true", help="PNG/JPEG inputs hold linear values (e.g. MIT 16-bit)")
     p.add_argument("--device", default=None, help="cpu, cuda, ... (default: CUDA if present, else CPU)")
-    p.add_argument("--max-side", type=int, default=None, help="run the network at most at this size")
+    p.add_argument("--max-side", type=int, default=None,
+                   help="run the network at most at this size (longer side, px; 0: full size; default: the "
+                        "input size the release file carries, else full size)")
     p.add_argument("--bf16", action="store_true", help="bf16 autocast (faster on AMX CPUs and GPUs)")
     args = p.parse_args(argv)
     try:

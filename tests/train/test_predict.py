@@ -79,3 +79,45 @@ def test_cli_errors_name_the_file(ckpt, tmp_path, capsys):
     bad.write_bytes(b"nope")
     assert predict.main([str(ckpt[0]), str(bad), "--out", str(tmp_path / "o"), "--device", "cpu"]) == 2
     assert "bad.png" in capsys.readouterr().err
+
+
+def _spy_sizes(monkeypatch):
+    """Input sizes the network is called at (the release's input size must reach it)."""
+    seen = []
+    real = predict.Predictor.__call__
+
+    def spy(self, image, mask=None):
+        seen.append(self.max_side)
+        return real(self, image, mask)
+    monkeypatch.setattr(predict.Predictor, "__call__", spy)
+    return seen
+
+
+def test_a_release_file_carries_its_input_size_to_predict_and_evaluate(ckpt, tmp_path, monkeypatch, capsys):
+    from train import evaluate
+    from train.model import release
+
+    rel = release.export(ckpt[0], tmp_path / "smoke-t1.pt", {"model": "smoke", "input_size": 16})
+    full = release.export(ckpt[0], tmp_path / "smoke-t2.pt", {"model": "smoke"})
+    assert predict.Predictor.from_checkpoint(rel, "cpu").max_side == 16        # no flag: the file's size
+    assert predict.Predictor.from_checkpoint(rel, "cpu", max_side=0).max_side is None   # 0: full size
+    assert predict.Predictor.from_checkpoint(rel, "cpu", max_side=32).max_side == 32    # a flag wins
+    assert predict.Predictor.from_checkpoint(full, "cpu").max_side is None
+    assert predict.Predictor.from_checkpoint(ckpt[0], "cpu").max_side is None            # a train.fit checkpoint
+    net_input, interpolate = [], predict.F.interpolate
+    monkeypatch.setattr(predict.F, "interpolate", lambda x, **kw: net_input.append(kw) or interpolate(x, **kw))
+    seen = _spy_sizes(monkeypatch)
+    png = tmp_path / "photo.png"
+    Image.fromarray(np.full((40, 30, 3), 128, np.uint8)).save(png)
+    assert predict.main([str(rel), str(png), "--out", str(tmp_path / "pred")]) == 0
+    assert seen == [16] and net_input[0]["scale_factor"] == pytest.approx(16 / 40)
+    method = evaluate.make_method(f"clothinnet:{rel}", evaluate.predictor_loader(None))
+    assert method.predictor.max_side == 16
+
+
+def test_a_bad_input_size_in_a_release_is_one_error_naming_the_field(ckpt, tmp_path):
+    from train.model import release
+
+    rel = release.export(ckpt[0], tmp_path / "smoke-t3.pt", {"model": "smoke", "input_size": "256px"})
+    with pytest.raises(checkpoint.CheckpointError, match="meta.input_size"):
+        predict.Predictor.from_checkpoint(rel, "cpu")

@@ -236,8 +236,10 @@ def model_card(plan: Plan, files: dict[str, Path], results_link: str) -> str:
               "## Limits", "",
               "- Trained for minutes on a 2-core CPU, on a few hundred low-resolution renders: a demonstration of the "
               "pipeline and a baseline, not the paper's model (see the paper-scale switch, `--paper`).",
-              f"- Trained on small crops; on photos it ran at most at {chosen_max_side(plan)} px (longer side, "
-              "picked on the validation photos; `--max-side`). Far larger inputs show garments at a scale it never saw.",
+              f"- Trained on small crops; on photos it runs at most at {chosen_max_side(plan)} px (longer side, "
+              "picked on the validation photos). The release file carries that size (`meta.input_size`), so "
+              "train.predict and `--method clothinnet:PATH` use it with no flag; `--max-side` overrides it "
+              "(0: full size). Far larger inputs show garments at a scale it never saw.",
               "- Diffuse renders only: speculars, sheen and strong cast shadows of real photos are outside its training "
               "distribution; outputs are R and S up to a scale each (S is fitted so that R·S matches the input).",
               "- Trust: the files are plain tensors and config data; load others' `.pt` files only with "

@@ -3,6 +3,9 @@
     models/<config>-<tag>.pt = {"format": FORMAT, "version": 1, "config": TrainConfig as plain data,
                                 "generator": {name: float16 tensor}, "meta": {...}}
 
+`meta.input_size` is the longer side (px) the model is run at on photos (chosen on validation
+photos); train.predict and `--method clothinnet:PATH` use it when no --max-side is given.
+
 `torch.load(..., weights_only=True)` reads it (plain containers and tensors only), so a downloaded
 file cannot run code. `load_generator` reads a released file or a train.fit checkpoint.
 """
@@ -36,6 +39,16 @@ def export(ckpt: str | Path, dest: str | Path, meta: dict) -> Path:
     torch.save(obj, tmp)
     os.replace(tmp, dest)
     return dest
+
+
+def input_size(meta: dict) -> int | None:
+    """The release's input size (longer side, px), None for full size or when it carries none."""
+    size = meta.get("input_size")
+    if size is None:
+        return None
+    if not isinstance(size, int) or isinstance(size, bool) or size < 0:
+        raise checkpoint.CheckpointError(f"field 'meta.input_size' must be a size in px or null, got {size!r}")
+    return size or None
 
 
 def read_release(path: Path) -> dict | None:
