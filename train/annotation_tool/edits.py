@@ -237,9 +237,11 @@ class Replayer:
     earlier ones; undo and redo land on prefixes seen before. Keys chain hashes of the photo, the
     base and each edit, so a prefix is recognised without comparing logs."""
 
-    def __init__(self, size: int = 32):
+    def __init__(self, size: int = 32, max_bytes: int = 768 << 20):
         self.size = size
+        self.max_bytes = max_bytes        # a 4000 x 3000 state is ~60 MB: 32 of them would not fit
         self._states: OrderedDict[str, State] = OrderedDict()
+        self._bytes = 0
         self._scribble_px: OrderedDict[Scribble, np.ndarray] = OrderedDict()
         self._lock = threading.Lock()
 
@@ -250,12 +252,19 @@ class Replayer:
                 self._states.move_to_end(key)
             return s
 
+    @staticmethod
+    def _nbytes(s: State) -> int:
+        return s.labels.nbytes + (0 if s.edge_mask is None else s.edge_mask.nbytes)
+
     def _put(self, key: str, s: State) -> None:
         with self._lock:
+            old = self._states.pop(key, None)
+            self._bytes -= 0 if old is None else self._nbytes(old)
             self._states[key] = s
-            self._states.move_to_end(key)
-            while len(self._states) > self.size:
-                self._states.popitem(last=False)
+            self._bytes += self._nbytes(s)
+            while len(self._states) > 1 and (len(self._states) > self.size or self._bytes > self.max_bytes):
+                _, gone = self._states.popitem(last=False)
+                self._bytes -= self._nbytes(gone)
 
     def replay(self, photo_id: str, base: dict | None, ops, h: int, w: int, source: str) -> State:
         if not isinstance(ops, list):

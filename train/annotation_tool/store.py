@@ -6,8 +6,10 @@ ANNOTATIONS/<id>.json are the annotations (schema "cloth-intrinsics/annotation",
 ANNOTATIONS/.annotate/ holds the tool's own files, which train.evaluate does not read:
     status.json                 {id: "in progress" | "done"}; a photo not listed is "not started"
     history/<id>/<time>.json    every version a save replaced, byte for byte (nothing is ever lost)
+    drafts/<id>.json            the page's autosaved, unsaved edits (drafts.py)
 Writes are atomic (a temporary file in the same folder, fsync, rename), so a crash leaves the old
-file or the new one, never a part of either.
+file or the new one, never a part of either. Files are created as open(path, "w") creates them
+(mode 0o666 less the umask), so the people and tools sharing the folder can read them.
 """
 
 from __future__ import annotations
@@ -15,8 +17,8 @@ from __future__ import annotations
 import hashlib
 import json
 import os
+import secrets
 import shutil
-import tempfile
 import threading
 import time
 from collections import OrderedDict
@@ -27,8 +29,9 @@ import cv2
 import numpy as np
 
 from train.evaluation import annotations as ann
+from train.annotation_tool.drafts import DraftStore
 from train.evaluation.annotation_schema import AnnotationError, validate
-from train.evaluation.evaluate import IMAGE_EXTS, EvaluateError, read_srgb_image
+from train.evaluation.evaluate import IMAGE_EXTS
 
 STATUSES = ("not started", "in progress", "done")
 TOOL_DIR = ".annotate"
@@ -49,7 +52,13 @@ class ConflictError(StoreError):
 def atomic_write(path: Path, data: bytes) -> None:
     """Write `data` to `path` so that readers (and a crash) see the old bytes or the new, never a mix."""
     path.parent.mkdir(parents=True, exist_ok=True)
-    fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", suffix=".tmp", dir=path.parent)
+    while True:     # like mkstemp, but with the mode a plain open() gives (mkstemp's is 0o600)
+        tmp = path.parent / f".{path.name}.{secrets.token_hex(6)}.tmp"
+        try:
+            fd = os.open(tmp, os.O_WRONLY | os.O_CREAT | os.O_EXCL, 0o666)
+            break
+        except FileExistsError:
+            continue
     try:
         with os.fdopen(fd, "wb") as f:
             f.write(data)
@@ -64,6 +73,22 @@ def atomic_write(path: Path, data: bytes) -> None:
         os.fsync(dir_fd)     # the rename itself survives a power cut
     finally:
         os.close(dir_fd)
+
+
+def read_srgb8(path: Path) -> np.ndarray:
+    """The 8-bit sRGB RGB pixels that train.evaluate's read_srgb_image(path)[0] gives (the same
+    steps), without the linear float copy it also makes (seconds on a 4000 x 3000 photo)."""
+    a = cv2.imread(str(path), cv2.IMREAD_UNCHANGED)
+    if a is None:
+        raise StoreError(f"{path}: cannot read image")
+    if a.ndim == 2:
+        a = np.repeat(a[..., None], 3, axis=-1)
+    a = cv2.cvtColor(np.ascontiguousarray(a[..., :3]), cv2.COLOR_BGR2RGB)
+    if a.dtype == np.uint16:
+        return (np.round(a / 257.0)).astype(np.uint8)
+    if a.dtype != np.uint8:
+        raise StoreError(f"{path}: unsupported pixel type {a.dtype} (8- or 16-bit sRGB expected)")
+    return a
 
 
 def version_of(data: bytes) -> str:
@@ -109,6 +134,7 @@ class PhotoStore:
             raise StoreError(f"--start-from {self.start_from}: not a directory")
         self.annotations_dir.mkdir(parents=True, exist_ok=True)
         self.tool_dir = self.annotations_dir / TOOL_DIR
+        self.drafts = DraftStore(self.tool_dir / "drafts", atomic_write)
         self._images: OrderedDict[str, np.ndarray] = OrderedDict()
         self._lock = threading.Lock()        # guards the image cache
         self._save_lock = threading.Lock()   # one save at a time: history, file and status stay in step
@@ -125,15 +151,21 @@ class PhotoStore:
         with self._lock:
             img = self._images.get(photo_id)
         if img is None:
-            try:
-                img, _ = read_srgb_image(self.path_of(photo_id))
-            except EvaluateError as exc:
-                raise StoreError(str(exc)) from exc
+            img = read_srgb8(self.path_of(photo_id))
             with self._lock:          # a few photos: the one being annotated and its neighbours
                 self._images[photo_id] = img
                 while len(self._images) > 4:
                     self._images.popitem(last=False)
         return img
+
+    def warm(self, photo_id: str) -> None:
+        """Read the photo after `photo_id` into the cache (run in the background: "next" is quick)."""
+        ids = list(self.photos)
+        nxt = ids[(ids.index(photo_id) + 1) % len(ids)]
+        try:
+            self.srgb8(nxt)
+        except StoreError:
+            pass             # reported when that photo is opened
 
     def png(self, photo_id: str) -> bytes:
         """Those pixels as a PNG, so the browser shows exactly them (no EXIF turn, no 16-bit rounding)."""
@@ -216,11 +248,13 @@ class PhotoStore:
         return Loaded(None, "none", None, None)
 
     # ------------------------------------------------------------ saving
-    def save(self, photo_id: str, a: ann.Annotation, status: str, expected_version: str | None) -> dict:
+    def save(self, photo_id: str, a: ann.Annotation, status: str, expected_version: str | None,
+             draft_token: str | None = None) -> dict:
         """Validate and write the annotation, keeping the version it replaces; nothing is written on error.
 
         `expected_version` is the version the page opened (None: there was no file); a file that has
-        changed since, or one the tool cannot read, is a ConflictError and stays as it is."""
+        changed since, or one the tool cannot read, is a ConflictError and stays as it is. The
+        saving page's draft (`draft_token`) is removed once the file is written."""
         if status not in STATUSES:
             raise StoreError(f"field 'status': must be one of {list(STATUSES)}, got {status!r}")
         status = "in progress" if status == "not started" else status   # a saved annotation is started
@@ -245,6 +279,7 @@ class PhotoStore:
             st = self.statuses()
             st[photo_id] = status
             atomic_write(self.tool_dir / "status.json", json.dumps(st, indent=1, sort_keys=True).encode())
+            self.drafts.remove_own(photo_id, draft_token)
         return {"path": str(path), "version": version_of(data), "status": status}
 
     def _keep(self, photo_id: str, old: bytes) -> Path:
