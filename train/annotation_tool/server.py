@@ -3,13 +3,19 @@
     GET  /                             the page;  GET /static/<name>: its scripts and style
     GET  /api/photos                   [{id, status, has_annotation}] and the default Canny settings
     GET  /api/photos/<id>/image        the photo as PNG (the 8-bit sRGB pixels train.evaluate reads)
-    GET  /api/photos/<id>/annotation   the annotation to start from {base, origin, error, version, status}
+    GET  /api/photos/<id>/pixels       those pixels raw (height x width x RGB bytes; what the page draws)
+    GET  /api/photos/<id>/annotation   the annotation to start from {base, origin, error, version, status,
+                                       draft, draft_error}
     POST /api/photos/<id>/derive       {base, ops, canny?} -> what the metric sees: region ids, E_R, E_S
                                        (and E_Canny) as run lengths, and the pixel counts
-    POST /api/photos/<id>/save         {base, ops, status, version} -> writes <id>.json (source "human")
+    POST /api/photos/<id>/save         {base, ops, status, version, draft?} -> writes <id>.json (source
+                                       "human") and removes that page's draft
+    POST /api/photos/<id>/draft        {token, expect, base, ops, steps, status, version} -> the autosave
+    POST /api/photos/<id>/draft/discard  {expect} -> removes the draft (drafts.py)
 Photos are addressed by the ids the server listed, never by a path. Every request goes through
 security.Guard first. Errors are {"error": message} with 4xx: 422 bad input (the message names the
-file or edit and the field), 409 a save that would overwrite a file it must not, 404 no such photo.
+file or edit and the field), 409 a save (or draft) that would overwrite one it must not, 404 no
+such photo.
 """
 
 from __future__ import annotations
@@ -23,11 +29,13 @@ from importlib import resources
 
 import uvicorn
 from starlette.applications import Starlette
+from starlette.background import BackgroundTask
 from starlette.concurrency import run_in_threadpool
 from starlette.requests import Request
 from starlette.responses import JSONResponse, Response
 from starlette.routing import Route
 
+from train.annotation_tool.drafts import DraftConflict, DraftError, check_token
 from train.annotation_tool.edits import (
     EditError,
     Replayer,
@@ -37,6 +45,7 @@ from train.annotation_tool.edits import (
 )
 from train.annotation_tool.security import Guard, allowed_hosts
 from train.annotation_tool.store import (
+    STATUSES,
     ConflictError,
     PhotoStore,
     StoreError,
@@ -119,15 +128,23 @@ class Api:
         pid = self.photo_id(request)
         return Response(await run_in_threadpool(self.store.png, pid), media_type="image/png")
 
+    async def pixels(self, request: Request) -> Response:
+        pid = self.photo_id(request)
+        img = await run_in_threadpool(self.store.srgb8, pid)
+        return Response(img.tobytes(), media_type="application/octet-stream",
+                        headers={"x-height": str(img.shape[0]), "x-width": str(img.shape[1])})
+
     async def annotation(self, request: Request) -> Response:
         pid = self.photo_id(request)
 
         def load():
             h, w = self.store.srgb8(pid).shape[:2]
             got = self.store.load(pid)
+            draft, draft_error = self.store.drafts.read(pid)
             return {"id": pid, "height": h, "width": w, "base": got.base, "origin": got.origin,
-                    "error": got.error, "version": got.version, "status": self.store.status(pid)}
-        return JSONResponse(await run_in_threadpool(load))
+                    "error": got.error, "version": got.version, "status": self.store.status(pid),
+                    "draft": draft, "draft_error": draft_error}
+        return JSONResponse(await run_in_threadpool(load), background=BackgroundTask(self.store.warm, pid))
 
     async def derive(self, request: Request) -> Response:
         pid = self.photo_id(request)
@@ -150,17 +167,45 @@ class Api:
         def write():
             state = self.state(pid, d)
             a = to_annotation(state, self.store.image_field(pid))
-            saved = self.store.save(pid, a, d.get("status", "in progress"), d.get("version"))
+            token = check_token(d.get("draft"), "draft", nullable=True)
+            saved = self.store.save(pid, a, d.get("status", "in progress"), d.get("version"), token)
             # The counts of the file as written, read back the way train.evaluate reads it.
             m = ann.masks(ann.load(self.store.annotation_path(pid)), self.store.srgb8(pid))
             return {**saved, "counts": counts(state, m)}
         return JSONResponse(await run_in_threadpool(write))
 
+    async def draft(self, request: Request) -> Response:
+        pid = self.photo_id(request)
+        d = await self.body(request)
+
+        def write():
+            token = check_token(d.get("token"), "token", nullable=False)
+            expect = check_token(d.get("expect"), "expect", nullable=True)
+            status, version, steps = d.get("status"), d.get("version"), d.get("steps")
+            if status not in STATUSES:
+                raise DraftError(f"field 'status': must be one of {list(STATUSES)}, got {status!r}")
+            if version is not None and not isinstance(version, str):
+                raise DraftError(f"field 'version': must be a string or null, got {version!r}")
+            self.state(pid, d)                  # the edits replay on this photo (EditError otherwise)
+            ops = d.get("ops", [])
+            if not isinstance(steps, list) or any(isinstance(n, bool) or not isinstance(n, int) or n < 1
+                                                  for n in steps) or sum(steps) != len(ops):
+                raise DraftError("field 'steps': must be positive integers adding up to the number of ops")
+            return self.store.drafts.write(pid, token, expect, d.get("base"), ops, steps, status, version)
+        return JSONResponse(await run_in_threadpool(write))
+
+    async def discard_draft(self, request: Request) -> Response:
+        pid = self.photo_id(request)
+        d = await self.body(request)
+        expect = check_token(d.get("expect"), "expect", nullable=True)
+        await run_in_threadpool(self.store.drafts.discard, pid, expect)
+        return JSONResponse({"discarded": True})
+
 
 async def on_error(request: Request, exc: Exception) -> Response:
     if isinstance(exc, UnknownPhoto):
         return error(f"unknown photo id {exc.args[0]!r}", 404)
-    if isinstance(exc, ConflictError):
+    if isinstance(exc, (ConflictError, DraftConflict)):
         return error(str(exc), 409)
     return error(str(exc), 422)
 
@@ -172,11 +217,15 @@ def make_app(store: PhotoStore, hosts: frozenset[str], max_body: int = MAX_BODY)
         Route("/static/{name}", api.asset),
         Route("/api/photos", api.photos),
         Route("/api/photos/{pid}/image", api.image),
+        Route("/api/photos/{pid}/pixels", api.pixels),
         Route("/api/photos/{pid}/annotation", api.annotation),
         Route("/api/photos/{pid}/derive", api.derive, methods=["POST"]),
         Route("/api/photos/{pid}/save", api.save, methods=["POST"]),
+        Route("/api/photos/{pid}/draft", api.draft, methods=["POST"]),
+        Route("/api/photos/{pid}/draft/discard", api.discard_draft, methods=["POST"]),
     ]
-    handlers = {UnknownPhoto: on_error, AnnotationError: on_error, EditError: on_error, StoreError: on_error}
+    handlers = {UnknownPhoto: on_error, AnnotationError: on_error, EditError: on_error, StoreError: on_error,
+                DraftError: on_error, DraftConflict: on_error}
     return Guard(Starlette(routes=routes, exception_handlers=handlers), hosts, max_body)
 
 
