@@ -11,6 +11,7 @@ import yaml
 
 from cloth_render.dataset import shards
 from cloth_render.dataset.passes import Pass
+from tests.helpers import results_md as rmd
 from tests.helpers.intrinsic_scene import write_mit_object
 from tests.helpers.realdata_fixture import MIN_AREA, write_ccp
 from train import experiment
@@ -48,11 +49,38 @@ def tiny_config(tmp_path):
     return path
 
 
-def test_table1_runs_end_to_end_resumes_and_releases(tmp_path):
+@pytest.fixture(scope="module")
+def table1(tmp_path_factory):
+    """One tiny table1 experiment, run once for the tests of this module."""
+    tmp_path = tmp_path_factory.mktemp("table1")
     cfg = tiny_config(tmp_path)
     out, docs, models = tmp_path / "run", tmp_path / "docs", tmp_path / "models"
     args = [str(cfg), "--out", str(out), "--report", str(docs), "--release", str(models)]
     assert experiment.main(args) == 0
+    return args, out, docs, models
+
+
+def test_table1_results_tables_are_the_eval_numbers(table1):
+    """Every row of the real and synthetic test tables (and MIT's) is its method's numbers in the
+    eval JSON, so a table of "–" cells, or one filled from the other test set, fails."""
+    _, out, docs, _ = table1
+    found = rmd.tables((docs / "results.md").read_text())
+    for name, prefix, columns, best in (("real-test", "Real clothing photos", rmd.TABLE1, rmd.TABLE1_BEST),
+                                        ("synthetic-test", "Synthetic test split", rmd.TABLE1, rmd.TABLE1_BEST),
+                                        ("mit", "MIT Intrinsic Images", rmd.MIT, rmd.MIT_BEST)):
+        result = json.loads((out / "eval" / f"{name}.json").read_text())
+        labels = [rmd.label(m["method"], out) for m in result["methods"]]
+        assert set(rmd.MODEL_LABELS.values()) <= set(labels) and len(labels) >= 6, labels   # the 3 models, baselines
+        rows = next(v for k, v in found.items() if k.startswith(prefix))
+        assert rows == rmd.expected_rows(result, columns, best, out), name
+        # numbers, not dashes: every row has a measured value beside its timing
+        assert all(any(c.strip("*") != "–" for c in r[1:-1]) for r in rows), (name, rows)
+        real = result if name == "real-test" else real
+    assert real["methods"][0]["per_item"], "real-test.json scores no photo"
+
+
+def test_table1_runs_end_to_end_resumes_and_releases(table1):
+    args, out, docs, models = table1
     # the splits share no drape, the real splits no photo
     disjoint = json.loads((out / "render/disjoint.json").read_text())
     assert set(disjoint["drapes"]) == {"train", "val", "test"} and not any(disjoint["shared"].values())
