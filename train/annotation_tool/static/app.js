@@ -1,11 +1,16 @@
-// The page: one photo at a time, its edit log (undo / redo), saving, navigation and the panels.
-// The state of a photo is {base: the annotation it started from, ops: edits since}; the server
-// turns that into what the metric sees after every change (derive) and writes it on save.
+// The page: one photo at a time (the one #id in the URL names), its edit log (undo / redo, kept per
+// photo while the page is open), autosave, saving, navigation and progress.
+// The state of a photo is {base: the annotation it started from, steps: edits since} (doc.js); the
+// server turns that into what the metric sees after every change (derive, via the render worker,
+// which also draws it) and writes it on save.
 
-import { api, decodeLabels, decodeMask } from "./api.js";
-import { View, COLOURS, regionColour } from "./view.js";
+import { api } from "./api.js";
+import { View } from "./view.js";
+import { Renderer } from "./renderer.js";
 import { Tools } from "./tools.js";
+import { Autosave, Doc, newBaseId } from "./doc.js";
 import { bindKeys, fillHelp } from "./keys.js";
+import { closeDraftOffer, confirmLeave, fillPhotoList, offerDraft, showCounts } from "./panels.js";
 
 const $ = (id) => document.getElementById(id);
 const ORIGINS = { annotations: "the saved annotation", "start-from": "the --start-from annotation", none: "a blank annotation" };
@@ -14,12 +19,17 @@ class App {
   constructor() {
     this.settings = { tool: "polygon", erase: false, regionId: 1, brushWidth: 15, scribbleWidth: 3, snap: true, snapRadius: 4 };
     this.layersOn = { canny: false, regions: true, er: true, es: true };
-    this.photos = []; this.index = -1; this.doc = null; this.lastCounts = null;
-    this.inflight = 0; this.deriving = false; this.pending = false;
-    const layers = { photo: $("photo"), regions: $("layer-regions"), canny: $("layer-canny"), es: $("layer-es"), er: $("layer-er") };
-    this.view = new View($("stage"), $("world"), $("live"), layers);
-    this.tools = new Tools(this.view, this.settings, (op) => this.push(op));
-    this.tools.onPick = (id) => this.setRegionId(id);
+    this.photos = []; this.index = -1; this.doc = null; this.docs = new Map(); this.lastCounts = null;
+    this.inflight = 0; this.deriving = false; this.pending = false; this.opening = false;
+    this.renderer = new Renderer((msg) => this.error(msg));
+    this.view = new View($("stage"), $("world"), $("view"), $("live"),
+      (view) => (this.doc ? this.renderer.frame(this.doc.id, view) : Promise.resolve(null)));
+    this.tools = new Tools(this.view, this.settings, {
+      commit: (ops) => this.push(ops), replace: (step, ops) => this.replace(step, ops),
+      say: (text, isError) => (isError ? this.error(text) : this.info(text)), newId: () => this.newId(),
+      pick: (id) => this.setRegionId(id), labelAt: (index) => this.labelAt(index),
+    });
+    this.autosave = new Autosave(this);
     this.wire();
   }
 
@@ -37,6 +47,7 @@ class App {
     $("save").addEventListener("click", () => this.save());
     $("prev").addEventListener("click", () => this.go(-1));
     $("next").addEventListener("click", () => this.go(1));
+    $("next-unfinished").addEventListener("click", () => this.nextUnfinished());
     $("status").addEventListener("change", (e) => { this.setStatus(e.target.value); e.target.blur(); });
     $("photo-select").addEventListener("change", async (e) => {
       const i = Number(e.target.value); e.target.blur();
@@ -46,7 +57,8 @@ class App {
     $("open-file").addEventListener("change", (e) => { const f = e.target.files[0]; e.target.value = ""; if (f) this.openJson(f); });
     $("help-button").addEventListener("click", () => this.toggleHelp());
     $("help-close").addEventListener("click", () => this.toggleHelp());
-    window.addEventListener("beforeunload", (e) => { if (this.dirty()) { e.preventDefault(); e.returnValue = ""; } });
+    window.addEventListener("beforeunload", (e) => { if (this.doc && this.doc.dirty()) { e.preventDefault(); e.returnValue = ""; } });
+    window.addEventListener("hashchange", () => this.followHash());
     fillHelp($("help-table"));
     bindKeys(this);
     this.setTool(this.settings.tool);
@@ -57,99 +69,122 @@ class App {
       const r = await api.photos();
       this.photos = r.photos;
       $("annotations-dir").textContent = r.annotations_dir;
-      this.fillPhotoList();
-      const want = decodeURIComponent(location.hash.slice(1));
-      let i = this.photos.findIndex((p) => p.id === want);
+      fillPhotoList(this);
+      let i = this.photos.findIndex((p) => p.id === this.hashId());
       if (i < 0) i = Math.max(0, this.photos.findIndex((p) => p.status !== "done"));
       await this.open(i);
     } catch (e) { this.error(e.message); }
   }
 
-  fillPhotoList() {
-    const sel = $("photo-select");
-    sel.textContent = "";
-    this.photos.forEach((p, i) => sel.add(new Option(`${p.id} · ${p.status}`, String(i))));
-    if (this.index >= 0) sel.value = String(this.index);
+  hashId() { return decodeURIComponent(location.hash.slice(1)); }
+
+  setHash() { if (this.doc) history.replaceState(null, "", `#${encodeURIComponent(this.doc.id)}`); }
+
+  // The URL's #id was changed (typed, or back / forward): open that photo, or say why not.
+  async followHash() {
+    const want = this.hashId();
+    if (this.opening || (this.doc && want === this.doc.id)) return;
+    const i = this.photos.findIndex((p) => p.id === want);
+    if (i < 0) {
+      this.error(`There is no photo #${want} in this folder; staying on ${this.doc ? this.doc.id : "none"}.`);
+      this.setHash();
+      return;
+    }
+    if (!(await this.open(i))) this.setHash();
   }
 
   // ------------------------------------------------------------ photos
   async open(i) {
-    if (i < 0 || i >= this.photos.length || !(await this.confirmLeave())) return false;
+    if (i < 0 || i >= this.photos.length || this.opening) return false;
+    this.tools.cancel();
+    if (!(await confirmLeave(this))) return false;
     const id = this.photos[i].id;
-    this.setSync(+1);
+    this.opening = true; this.setSync(+1);
     try {
       const a = await api.annotation(id);
-      const img = new Image();
-      img.src = api.imageUrl(id);
-      await img.decode();
-      this.index = i;
-      this.doc = { id, w: a.width, h: a.height, base: a.base, version: a.version, ops: [], redo: [], savedOps: [],
-        baseChanged: false, status: a.status, savedStatus: a.status, fresh: true };
-      this.tools.canny = null; this.tools.labels = null; this.tools.cancel();
+      let doc = this.docs.get(id), note = "";
+      if (doc && doc.version !== a.version) {
+        doc = null; note = " Its file changed on disk since this page last had it, so its undo history here starts again.";
+      }
+      const kept = Boolean(doc);
+      if (!doc) { doc = new Doc(id, a); this.docs.set(id, doc); }
+      const pixels = this.renderer.open(id, a.width, a.height);
+      closeDraftOffer();
+      Object.assign(this, { index: i, doc, lastCounts: null });
+      this.tools.canny = null; this.tools.cancel();
       this.view.setSize(a.width, a.height);
-      this.view.drawPhoto(img);
-      $("photo-name").textContent = id; $("photo-select").value = String(i); $("status").value = a.status;
-      history.replaceState(null, "", `#${encodeURIComponent(id)}`);
+      $("photo-name").textContent = id; $("photo-select").value = String(i); $("status").value = doc.status;
+      document.body.dataset.draft = doc.draftState;
+      this.setHash();
       const from = a.base ? `${ORIGINS[a.origin]} (source "${a.base.source}")` : ORIGINS[a.origin];
-      if (a.error) this.error(a.error); else this.info(`Photo ${id}: started from ${from}.`);
-      this.changed();
+      if (a.error) this.error(a.error);
+      else if (a.draft_error) this.error(a.draft_error);
+      else this.info(kept ? `Photo ${id}: your edits and their undo history are as you left them.`
+        : `Photo ${id}: started from ${from}.${note}`);
+      this.updateDirty(); this.refresh();
+      await pixels;
+      if (doc === this.doc) this.view.refresh();
+      if (!kept && a.draft) offerDraft(this, doc, a);
       return true;
-    } catch (e) { this.error(e.message); return false; } finally { this.setSync(-1); }
+    } catch (e) { this.error(e.message); return false; } finally { this.opening = false; this.setSync(-1); }
   }
 
   go(step) { return this.open(this.index + step); }
 
-  confirmLeave() {
-    if (!this.dirty()) return Promise.resolve(true);
-    return new Promise((resolve) => {
-      $("guard-text").textContent = `Photo ${this.doc.id} has unsaved changes.`;
-      $("guard").hidden = false;
-      const done = async (how) => {
-        $("guard").hidden = true;
-        resolve(how === "save" ? await this.save() : how === "discard");
-      };
-      $("guard-save").onclick = () => done("save");
-      $("guard-discard").onclick = () => done("discard");
-      $("guard-cancel").onclick = () => done("cancel");
-    });
+  // The next photo (after this one, wrapping round) not marked done.
+  nextUnfinished() {
+    const n = this.photos.length;
+    for (let k = 1; k < n; k++) {
+      const j = (this.index + k) % n;
+      if (this.photos[j].status !== "done") return this.open(j);
+    }
+    const left = this.photos[this.index] && this.photos[this.index].status !== "done";
+    this.info(left ? `This is the only photo not done (${n - 1} / ${n} done).` : `All ${n} photos are done.`);
+    return Promise.resolve(false);
   }
 
   async openJson(file) {
     let base;
     try { base = JSON.parse(await file.text()); } catch (e) { this.error(`${file.name}: not JSON (${e.message})`); return; }
-    if (!this.doc || !(await this.confirmLeave())) return;
+    if (!this.doc) return;
+    this.tools.cancel();
+    if (!(await confirmLeave(this))) return;
     this.setSync(+1);
+    const doc = this.doc;
     try {
-      const r = await api.derive(this.doc.id, base, [], true);
-      Object.assign(this.doc, { base, ops: [], redo: [], savedOps: [], baseChanged: true, fresh: true });
+      const probe = { id: doc.id, w: doc.w, h: doc.h, baseId: newBaseId(), base, ops: () => [] };
+      const r = await this.renderer.derive(probe, !this.tools.canny);
+      doc.setBase(base, probe.baseId);
       this.render(r);
+      this.autosave.touch(doc);
       this.info(`Started from ${file.name} (source "${base.source}"); save to keep it as a human annotation.`);
     } catch (e) { this.error(`${file.name} cannot be used: ${e.message}`); } finally { this.setSync(-1); this.updateDirty(); }
   }
 
+  // The region id under a pixel of the current photo, as last derived (null: none).
+  async labelAt(index) {
+    const doc = this.doc;
+    try { return doc ? await this.renderer.label(doc.id, index) : null; } catch (e) { this.error(e.message); return null; }
+  }
+
   // ------------------------------------------------------------ edits
-  push(op) { this.doc.ops.push(op); this.doc.redo = []; this.changed(); }
+  push(ops) { const step = this.doc.push(ops); this.changed(); return step; }
+
+  replace(step, ops) { const s = this.doc.replaceLast(step, ops); if (s) this.changed(); return s; }
 
   undo() {
-    if (this.tools.busy()) { this.tools.cancel(); return; }
-    if (this.doc && this.doc.ops.length) { this.doc.redo.push(this.doc.ops.pop()); this.changed(); }
+    if (this.tools.undo()) return;
+    if (this.doc && this.doc.undo()) this.changed();
   }
 
-  redo() { if (this.doc && this.doc.redo.length) { this.doc.ops.push(this.doc.redo.pop()); this.changed(); } }
+  redo() { this.tools.cancel(); if (this.doc && this.doc.redoStep()) this.changed(); }
 
-  dirty() {
-    const d = this.doc;
-    if (!d) return false;
-    return d.baseChanged || d.status !== d.savedStatus || d.ops.length !== d.savedOps.length
-      || d.ops.some((o, i) => o !== d.savedOps[i]);
-  }
-
-  changed() { this.updateDirty(); this.refresh(); }
+  changed() { this.updateDirty(); this.refresh(); this.autosave.touch(this.doc); }
 
   updateDirty() {
-    const dirty = this.dirty();
+    const d = this.doc, dirty = Boolean(d && d.dirty());
     $("dirty").hidden = !dirty; document.body.dataset.dirty = dirty ? "1" : "0";
-    $("undo").disabled = !(this.doc && this.doc.ops.length); $("redo").disabled = !(this.doc && this.doc.redo.length);
+    $("undo").disabled = !(d && d.steps.length); $("redo").disabled = !(d && d.redo.length);
   }
 
   // Ask the server what the metric sees; one request at a time, the latest state wins.
@@ -160,7 +195,7 @@ class App {
     this.deriving = true; this.setSync(+1);
     const t0 = performance.now();
     try {
-      const r = await api.derive(doc.id, doc.base, doc.ops.slice(), !this.tools.canny);
+      const r = await this.renderer.derive(doc, !this.tools.canny);
       if (doc === this.doc) this.render(r);
       document.body.dataset.deriveMs = String(Math.round(performance.now() - t0));   // edit -> masks drawn
     } catch (e) { if (doc === this.doc) this.error(e.message); } finally {
@@ -171,52 +206,24 @@ class App {
   }
 
   render(r) {
-    const n = this.doc.w * this.doc.h;
-    this.tools.labels = decodeLabels(r.labels, n);
-    this.view.drawLabels(this.tools.labels, 90);
-    if (r.e_canny) { this.tools.canny = decodeMask(r.e_canny, n); this.view.drawMask("canny", this.tools.canny, COLOURS.canny); }
-    this.view.drawMask("er", decodeMask(r.e_r, n), COLOURS.er);
-    this.view.drawMask("es", decodeMask(r.e_s, n), COLOURS.es);
-    for (const [name, on] of Object.entries(this.layersOn)) this.view.show(name, on);
-    this.showCounts(r.counts);
-    if (this.doc.fresh) { this.doc.fresh = false; this.newId(); }
-  }
-
-  showCounts(c) {
-    this.lastCounts = c;
-    $("count-regions").textContent = String(c.region_pixels); $("count-nregions").textContent = String(c.n_regions);
-    $("count-er").textContent = String(c.e_r); $("count-es").textContent = String(c.e_s);
-    $("count-canny").textContent = String(c.e_canny); $("count-scribbles").textContent = String(c.scribbles);
-    const list = $("region-list");
-    list.textContent = "";
-    for (const [id, px] of Object.entries(c.regions)) {
-      const li = document.createElement("li");
-      const sw = document.createElement("span"); sw.className = "swatch"; sw.style.background = `rgb(${regionColour(Number(id)).join(",")})`;
-      li.append(sw, `id ${id}: ${px} px`);
-      li.dataset.id = id; li.classList.toggle("current", Number(id) === this.settings.regionId);
-      li.addEventListener("click", () => this.setRegionId(Number(id)));
-      if (Number(id) !== this.settings.regionId) {
-        const m = document.createElement("button");
-        m.className = "merge"; m.textContent = `merge into ${this.settings.regionId}`;
-        m.title = "the two regions have one reflectance (Shift+Alt+click on the photo does the same)";
-        m.addEventListener("click", (e) => { e.stopPropagation(); this.push({ op: "merge", id: Number(id), into: this.settings.regionId }); });
-        li.append(m);
-      }
-      list.append(li);
-    }
+    if (r.canny) this.tools.canny = r.canny;
+    if (r.changed) this.view.refresh();
+    showCounts(this, r.counts);
+    if (this.doc.regionId === null) this.newId(); else if (this.doc.regionId !== this.settings.regionId) this.setRegionId(this.doc.regionId);
   }
 
   async save() {
     const doc = this.doc;
     if (!doc) return false;
-    const ops = doc.ops.slice(), status = doc.status;
+    const steps = doc.steps.slice(), status = doc.status, base = doc.base;
     this.setSync(+1);
     try {
-      const r = await api.save(doc.id, doc.base, ops, status, doc.version);
-      Object.assign(doc, { version: r.version, savedOps: ops, baseChanged: false, status: r.status, savedStatus: r.status });
-      if (doc === this.doc) { $("status").value = r.status; this.showCounts(r.counts); }
+      const r = await this.autosave.exclusive(doc, () => api.save(doc.id, base, steps.flat(), status, doc.version, doc.draftToken));
+      doc.markSaved(r.version, r.status, steps);
+      this.autosave.saved(doc);
+      if (doc === this.doc) { $("status").value = r.status; showCounts(this, r.counts); }
       this.photos.find((p) => p.id === doc.id).status = r.status;
-      this.fillPhotoList();
+      fillPhotoList(this);
       this.info(`Saved ${r.path} (${r.status}).`);
       return true;
     } catch (e) { this.error(`Not saved: ${e.message}`); return false; } finally { this.setSync(-1); this.updateDirty(); }
@@ -237,14 +244,15 @@ class App {
 
   setRegionId(id) {
     this.settings.regionId = id; $("region-id").value = String(id);
-    if (this.lastCounts) this.showCounts(this.lastCounts);
+    if (this.doc) this.doc.regionId = id;
+    if (this.lastCounts) showCounts(this, this.lastCounts);
     this.tools.draw();
   }
 
   // The next free id: above every id on the photo and in the edit log.
   newId() {
     const ids = Object.keys((this.lastCounts && this.lastCounts.regions) || {}).map(Number);
-    for (const o of (this.doc ? this.doc.ops : [])) if (o.id !== undefined && o.id !== null) ids.push(o.id);
+    for (const o of (this.doc ? this.doc.ops() : [])) if (o.id !== undefined && o.id !== null) ids.push(o.id);
     this.setRegionId(ids.length ? Math.max(...ids) + 1 : 1);
   }
 
@@ -255,7 +263,11 @@ class App {
     this.tools.draw();
   }
 
-  setStatus(st) { if (this.doc) { this.doc.status = st; $("status").value = st; this.updateDirty(); } }
+  setStatus(st) {
+    if (!this.doc) return;
+    this.doc.status = st; $("status").value = st;
+    this.updateDirty(); this.autosave.touch(this.doc);
+  }
 
   toggleHelp() { $("help").hidden = !$("help").hidden; }
 
