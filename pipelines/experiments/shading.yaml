@@ -18,7 +18,11 @@ render:
     train: {n: 768, seed: 1101}
     val: {n: 128, seed: 2202}
     test: {n: 128, seed: 3303}
-cache_size: 256
+# Garment scale: in the first 256² renders of this run garments are 78-93 px (inner layer) and
+# 192-221 px (outer layer) tall; in the validation photos at 256 px (longer side) the median garment
+# is 75 px (tops 80, trousers 81, dresses 112). A 192² cache brings the renders to ~0.75 of that,
+# close to the photo scale; the published 80² cache had them at a third.
+cache_size: 192
 real:
   source: ccp:../shared/data/ccp
   labels: train/realdata/labels/ccp_single_colour.csv
