@@ -10,7 +10,7 @@ PHOTO is a PNG/JPEG (sRGB) or EXR (linear) image, or a generator run directory /
 (then --sample KEY, default its first sample). The garment: --mask FILE, --label NAME (with
 --parsing ccp:ROOT or generic:ROOT; a label name, a group such as upper-clothes, or person) or
 --seg ID (rendered samples: 1 skin, 2.. garments, all). Methods: any of python -m train.evaluate
-(retinex[:T], retinex-color[:TG,TC], image-as-R, grey-as-S, clothinnet:CKPT or a .pt path, and
+(retinex[:T], retinex-color[:TG,TC], zhao[:T], image-as-R, grey-as-S, clothinnet:CKPT or a .pt path, and
 ground-truth for rendered samples).
 recolour writes <name>.recolour.{exr,png} and <name>.recolour-figure.png (input, R, S, result);
 relight writes <name>.relight-<light>.{exr,png} per light (default: every preset), <name>.normals.png,
@@ -105,7 +105,7 @@ def _common(p: argparse.ArgumentParser) -> None:
     g.add_argument("--seg", help="segmentation id of a rendered sample (1 skin, 2.. garments) or 'all'")
     p.add_argument("--method", default=DEFAULT_METHOD,
                    help=f"decomposition (default {DEFAULT_METHOD}): retinex[:T], retinex-color[:TG,TC], "
-                        "image-as-R, grey-as-S, ground-truth, clothinnet:CKPT or a .pt path")
+                        "zhao[:T], image-as-R, grey-as-S, ground-truth, clothinnet:CKPT or a .pt path")
     p.add_argument("--out", type=Path, required=True, help="output folder")
 
 

@@ -9,7 +9,8 @@ PATH is one of (detected, or set with --kind):
   annotated  a folder of real images with annotation JSONs (<id>.png|jpg + <id>.json,
              or the JSON's "image" field); 8-bit sRGB images are linearised first;
   mit        an MIT Intrinsic Images folder (one sub-folder per object) -> LMSE.
-Methods: retinex[:T], retinex-color[:TG,TC], image-as-R, grey-as-S, ground-truth
+Methods: retinex[:T], retinex-color[:TG,TC], zhao[:T] (Zhao et al. 2012, T its chromaticity
+threshold), image-as-R, grey-as-S, ground-truth
 (shards and MIT only: the oracle, a sanity row), clothinnet:CKPT (loads
 train.predict.Predictor.from_checkpoint). One table row per --method; JSON with
 per-item scores and a CSV of the rows are written.
@@ -73,7 +74,7 @@ def build_parser() -> argparse.ArgumentParser:
     p = argparse.ArgumentParser(prog="python -m train.evaluate", description=__doc__,
                                 formatter_class=argparse.RawDescriptionHelpFormatter)
     p.add_argument("--method", action="append", required=True,
-                   help="method to score (repeatable): retinex[:T], retinex-color[:TG,TC], image-as-R, "
+                   help="method to score (repeatable): retinex[:T], retinex-color[:TG,TC], zhao[:T], image-as-R, "
                         f"grey-as-S, {ORACLE}, clothinnet:CKPT")
     p.add_argument("--data", type=Path, required=True, help="shards run dir, annotated image folder or MIT folder")
     p.add_argument("--kind", choices=("auto",) + KINDS, default="auto", help="what --data is (default: detect)")

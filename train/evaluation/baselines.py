@@ -42,7 +42,7 @@ import scipy.sparse.linalg as spla
 REFERENCE_FLOOR = 3.0 / 255.0
 
 
-def _mask_or_all(image: np.ndarray, mask) -> np.ndarray:
+def mask_or_all(image: np.ndarray, mask) -> np.ndarray:
     h, w = image.shape[:2]
     return np.ones((h, w), bool) if mask is None else np.asarray(mask, bool).reshape(h, w)
 
@@ -72,26 +72,38 @@ def solve_spd(a: sp.csr_matrix, b: np.ndarray, solver: str = "amg") -> np.ndarra
     return ml.solve(b, tol=AMG_TOL, accel="cg", maxiter=500)
 
 
+def grid_differences(mask: np.ndarray) -> sp.csr_matrix:
+    """(pairs x pixels-in-mask) matrix D with (D u) = u[second] - u[first] for each 4-neighbour
+    pair inside the mask: the vertical pairs (i-1, j) -> (i, j) first, then the horizontal ones,
+    each in row-major order (the order of forward_gradients()[k][1:] / [:, 1:] under the pair mask).
+    Unknowns are numbered row-major over the mask."""
+    mask = np.asarray(mask, bool)
+    num = -np.ones(mask.shape, np.int64)
+    k = int(mask.sum())
+    num[mask] = np.arange(k)
+    pv = mask[1:] & mask[:-1]
+    ph = mask[:, 1:] & mask[:, :-1]
+    first = np.concatenate([num[:-1][pv], num[:, :-1][ph]])
+    second = np.concatenate([num[1:][pv], num[:, 1:][ph]])
+    e = first.size
+    rows = np.concatenate([np.arange(e), np.arange(e)])
+    return sp.csr_matrix((np.concatenate([-np.ones(e), np.ones(e)]), (rows, np.concatenate([first, second]))),
+                         shape=(e, k))
+
+
 def poisson_solve(t_y: np.ndarray, t_x: np.ndarray, mask: np.ndarray, solver: str = "amg") -> np.ndarray:
     """argmin_u Σ (u[i,j] − u[i−1,j] − t_y[i,j])² + (u[i,j] − u[i,j−1] − t_x[i,j])² over
     pairs inside the mask; mean 0 per 4-connected component of the mask, 0 outside."""
     mask = np.asarray(mask, bool)
     h, w = mask.shape
-    num = -np.ones((h, w), np.int64)
-    num[mask] = np.arange(int(mask.sum()))
     k = int(mask.sum())
     out = np.zeros((h, w))
     if k == 0:
         return out
     pv = mask[1:] & mask[:-1]
     ph = mask[:, 1:] & mask[:, :-1]
-    first = np.concatenate([num[:-1][pv], num[:, :-1][ph]])
-    second = np.concatenate([num[1:][pv], num[:, 1:][ph]])
+    d = grid_differences(mask)
     target = np.concatenate([t_y[1:][pv], t_x[:, 1:][ph]])
-    e = first.size
-    rows = np.concatenate([np.arange(e), np.arange(e)])
-    d = sp.csr_matrix((np.concatenate([-np.ones(e), np.ones(e)]), (rows, np.concatenate([first, second]))),
-                      shape=(e, k))
     a = (d.T @ d).tocsr()
     b = d.T @ target
     comp, ncomp = ndi.label(mask)
@@ -108,7 +120,7 @@ def poisson_solve(t_y: np.ndarray, t_x: np.ndarray, mask: np.ndarray, solver: st
     return out
 
 
-def _compose(image: np.ndarray, grey_img: np.ndarray, log_refl: np.ndarray, mask: np.ndarray):
+def compose(image: np.ndarray, grey_img: np.ndarray, log_refl: np.ndarray, mask: np.ndarray):
     refl = np.where(mask, np.exp(log_refl), 0.0)
     shading = np.where(mask, grey_img / np.where(mask, refl, 1.0), 0.0)
     mean = image.mean(axis=-1)
@@ -127,13 +139,13 @@ class GreyRetinex:
 
     def __call__(self, image: np.ndarray, mask=None):
         image = np.asarray(image, np.float64)
-        mask = _mask_or_all(image, mask)
+        mask = mask_or_all(image, mask)
         grey_img = np.maximum(image.mean(axis=-1), self.floor)
         log_img = np.where(mask, np.log(grey_img), 0.0)
         gy, gx = forward_gradients(log_img)
         ry = np.where(np.abs(gy) > self.threshold, gy, 0.0)
         rx = np.where(np.abs(gx) > self.threshold, gx, 0.0)
-        return _compose(image, grey_img, poisson_solve(ry, rx, mask, self.solver), mask)
+        return compose(image, grey_img, poisson_solve(ry, rx, mask, self.solver), mask)
 
 
 @dataclass(frozen=True)
@@ -146,7 +158,7 @@ class ColourRetinex:
 
     def __call__(self, image: np.ndarray, mask=None):
         image = np.asarray(image, np.float64)
-        mask = _mask_or_all(image, mask)
+        mask = mask_or_all(image, mask)
         clipped = np.maximum(image, self.floor)
         gy_c, gx_c = forward_gradients(np.log(clipped))
         grey_img = np.maximum(clipped.mean(axis=-1), self.floor)
@@ -159,7 +171,7 @@ class ColourRetinex:
 
         ry = np.where(is_reflectance(gy_c), gy, 0.0)
         rx = np.where(is_reflectance(gx_c), gx, 0.0)
-        return _compose(image, grey_img, poisson_solve(ry, rx, mask, self.solver), mask)
+        return compose(image, grey_img, poisson_solve(ry, rx, mask, self.solver), mask)
 
 
 @dataclass(frozen=True)
@@ -169,7 +181,7 @@ class ImageAsReflectance:
 
     def __call__(self, image: np.ndarray, mask=None):
         image = np.asarray(image, np.float32)
-        m = _mask_or_all(image, mask)[..., None].astype(np.float32)
+        m = mask_or_all(image, mask)[..., None].astype(np.float32)
         return image.copy(), np.repeat(m, 3, axis=-1)
 
 
@@ -180,5 +192,5 @@ class GreyAsShading:
 
     def __call__(self, image: np.ndarray, mask=None):
         image = np.asarray(image, np.float32)
-        m = _mask_or_all(image, mask)[..., None].astype(np.float32)
+        m = mask_or_all(image, mask)[..., None].astype(np.float32)
         return np.repeat(m, 3, axis=-1), np.repeat(image.mean(axis=-1, keepdims=True), 3, axis=-1)

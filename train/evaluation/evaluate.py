@@ -21,7 +21,7 @@ from cloth_render.dataset import shards as shard_io
 from cloth_render.dataset.passes import Pass
 from cloth_render.textures.colour import srgb8_to_linear, srgb_to_linear
 from train.evaluation import annotations as ann_io
-from train.evaluation import baselines, metric, mit
+from train.evaluation import baselines, metric, mit, zhao
 from train.evaluation.autoannotate import AutoAnnotateConfig, annotate_sample
 
 KINDS = ("shards", "annotated", "mit")
@@ -58,6 +58,11 @@ def make_method(spec: str, load_checkpoint: Callable[[str], Callable] | None = N
         return Method(spec, baselines.GreyRetinex(*_floats(spec, arg, 1)) if arg else baselines.GreyRetinex())
     if name == "retinex-color":
         return Method(spec, baselines.ColourRetinex(*_floats(spec, arg, 2)) if arg else baselines.ColourRetinex())
+    if name == "zhao":
+        try:
+            return Method(spec, zhao.Zhao(*_floats(spec, arg, 1)) if arg else zhao.Zhao())
+        except ValueError as exc:
+            raise EvaluateError(f"--method {spec!r}: {exc}") from None
     if name == "image-as-R" and not arg:
         return Method(spec, baselines.ImageAsReflectance())
     if name == "grey-as-S" and not arg:
@@ -71,7 +76,7 @@ def make_method(spec: str, load_checkpoint: Callable[[str], Callable] | None = N
             return Method(spec, load_checkpoint(arg))
         except (OSError, ValueError, RuntimeError, KeyError) as exc:
             raise EvaluateError(f"--method {spec!r}: cannot load checkpoint {arg}: {exc}") from exc
-    raise EvaluateError(f"--method {spec!r}: unknown; use retinex[:T], retinex-color[:TG,TC], "
+    raise EvaluateError(f"--method {spec!r}: unknown; use retinex[:T], retinex-color[:TG,TC], zhao[:T], "
                         f"image-as-R, grey-as-S, {ORACLE} or clothinnet:CKPT")
 
 
