@@ -52,13 +52,14 @@ train:
     - run.image_every=250
     - run.ckpt_every=250
 evaluate:
-  baselines: [retinex, retinex-color, image-as-R, grey-as-S]
+  baselines: [retinex, retinex-color, zhao, image-as-R, grey-as-S]   # zhao: Zhao et al. 2012 (docs/metric.md)
   mit: ../shared/data/mit_intrinsic
   max_side: null         # models run at most at this size on photos; null: picked on the real validation photos
   max_side_candidates: [128, 256]
   validation_tables: false   # also score every method on the validation sets (the report shows them)
   # Score the first N images of each test set in id order (null: all). Retinex's two Poisson solves
-  # cost ~2-3 s a photo on 2 cores even with multigrid; 50 photos keep the default run in budget.
+  # cost ~2-3 s a photo on 2 cores even with multigrid, Zhao's solve about twice one of them;
+  # 50 photos keep the default run in budget.
   limit: 50
 report:
   qualitative: 6         # real test photos in the qualitative figure

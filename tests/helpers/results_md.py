@@ -12,7 +12,7 @@ from pathlib import Path
 
 MODEL_LABELS = {"unet-clo": "UNet-CLO", "unet-clo-ad": "+ Ad supervision", "clothinnet": "+ Grad constraint (ClothInNet)"}
 BASELINE_LABELS = {"retinex": "Retinex (grey)", "retinex-color": "Retinex (colour)", "image-as-R": "image as R",
-                   "grey-as-S": "grey as S", "ground-truth": "ground truth"}
+                   "grey-as-S": "grey as S", "zhao": "Zhao et al. 2012", "ground-truth": "ground truth"}
 TABLE1 = ("Acc_R^ES", "Acc_R^ER", "Acc_S^ER", "Acc_S^ES", "F_R", "F_S", "RegionError_R", "RegionError_S",
           "s_per_image")
 TABLE1_BEST = {"Acc_R^ES": max, "Acc_R^ER": max, "Acc_S^ER": max, "Acc_S^ES": max, "F_R": max, "F_S": max,

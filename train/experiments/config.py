@@ -65,7 +65,7 @@ class TrainSection:
 
 @dataclass(frozen=True)
 class EvaluateSection:
-    baselines: tuple[str, ...] = ("retinex", "retinex-color", "image-as-R", "grey-as-S")
+    baselines: tuple[str, ...] = ("retinex", "retinex-color", "zhao", "image-as-R", "grey-as-S")
     mit: Optional[str] = "../shared/data/mit_intrinsic"
     # Models run at most at this size (longer side) on real photos; null: the candidate with the best
     # mean (F_R + F_S) / 2 of the trained models on the real VALIDATION photos (never the test set).

@@ -26,7 +26,7 @@ from train.experiments.stages import (
 
 MODEL_LABELS = {"unet-clo": "UNet-CLO", "unet-clo-ad": "+ Ad supervision", "clothinnet": "+ Grad constraint (ClothInNet)"}
 BASELINE_LABELS = {"retinex": "Retinex (grey)", "retinex-color": "Retinex (colour)", "image-as-R": "image as R",
-                   "grey-as-S": "grey as S", "ground-truth": "ground truth"}
+                   "grey-as-S": "grey as S", "zhao": "Zhao et al. 2012", "ground-truth": "ground truth"}
 COLUMN_TEX = {"Acc_R^ES": "Acc_R^(E_S)", "Acc_R^ER": "Acc_R^(E_R)", "Acc_S^ER": "Acc_S^(E_R)", "Acc_S^ES": "Acc_S^(E_S)",
               "F_R": "F_R", "F_S": "F_S", "RegionError_R": "RegionError_R", "RegionError_S": "RegionError_S"}
 

@@ -15,7 +15,7 @@ from train.experiments.stages import Plan, checkpoint_of
 
 pytestmark = pytest.mark.filterwarnings("ignore:No artists with labels found")
 MODELS = ("unet-clo", "unet-clo-ad", "clothinnet")
-BASELINES = ("retinex", "retinex-color", "image-as-R", "ground-truth")
+BASELINES = ("retinex", "retinex-color", "zhao", "image-as-R", "ground-truth")
 
 
 def eval_json(out, name, columns, seed, kind):
