@@ -72,23 +72,26 @@ def solve_spd(a: sp.csr_matrix, b: np.ndarray, solver: str = "amg") -> np.ndarra
     return ml.solve(b, tol=AMG_TOL, accel="cg", maxiter=500)
 
 
-def grid_differences(mask: np.ndarray) -> sp.csr_matrix:
-    """(pairs x pixels-in-mask) matrix D with (D u) = u[second] - u[first] for each 4-neighbour
-    pair inside the mask: the vertical pairs (i-1, j) -> (i, j) first, then the horizontal ones,
-    each in row-major order (the order of forward_gradients()[k][1:] / [:, 1:] under the pair mask).
-    Unknowns are numbered row-major over the mask."""
+def grid_pairs(mask: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """(first, second): the unknowns' numbers (row-major over the mask) of every 4-neighbour pair
+    inside the mask, the vertical pairs (i-1, j) -> (i, j) first, then the horizontal ones, each in
+    row-major order (the order of forward_gradients()[k][1:] / [:, 1:] under the pair mask)."""
     mask = np.asarray(mask, bool)
     num = -np.ones(mask.shape, np.int64)
-    k = int(mask.sum())
-    num[mask] = np.arange(k)
+    num[mask] = np.arange(int(mask.sum()))
     pv = mask[1:] & mask[:-1]
     ph = mask[:, 1:] & mask[:, :-1]
-    first = np.concatenate([num[:-1][pv], num[:, :-1][ph]])
-    second = np.concatenate([num[1:][pv], num[:, 1:][ph]])
+    return (np.concatenate([num[:-1][pv], num[:, :-1][ph]]),
+            np.concatenate([num[1:][pv], num[:, 1:][ph]]))
+
+
+def grid_differences(mask: np.ndarray) -> sp.csr_matrix:
+    """(pairs x pixels-in-mask) matrix D with (D u) = u[second] - u[first], pairs as grid_pairs."""
+    first, second = grid_pairs(mask)
     e = first.size
     rows = np.concatenate([np.arange(e), np.arange(e)])
     return sp.csr_matrix((np.concatenate([-np.ones(e), np.ones(e)]), (rows, np.concatenate([first, second]))),
-                         shape=(e, k))
+                         shape=(e, int(np.count_nonzero(mask))))
 
 
 def poisson_solve(t_y: np.ndarray, t_x: np.ndarray, mask: np.ndarray, solver: str = "amg") -> np.ndarray:

@@ -48,7 +48,7 @@ from pyamg.multilevel import MultilevelSolver
 from pyamg.relaxation.smoothing import change_smoothers
 from scipy.cluster.vq import kmeans2
 
-from train.evaluation.baselines import REFERENCE_FLOOR, SOLVERS, compose, grid_differences, mask_or_all, solve_spd
+from train.evaluation.baselines import REFERENCE_FLOOR, SOLVERS, compose, grid_pairs, mask_or_all, solve_spd
 
 log = logging.getLogger(__name__)
 
@@ -75,7 +75,9 @@ def texture_descriptors(chroma: np.ndarray, mask: np.ndarray, window: int) -> np
     h, w = box.shape[:2]
     padded = np.pad(box, ((r, r), (r, r), (0, 0)), mode="edge")
     parts = [padded[dy:dy + h, dx:dx + w] for dy in range(window) for dx in range(window)]
-    return np.concatenate(parts, axis=-1)[mask[y0:y1, x0:x1]]
+    desc = np.concatenate(parts, axis=-1)
+    inside = mask[y0:y1, x0:x1]
+    return desc.reshape(-1, desc.shape[-1]) if inside.all() else desc[inside]
 
 
 def texture_groups(desc: np.ndarray, n_groups: int, max_rms: float, sample: int, seed: int) -> np.ndarray:
@@ -206,15 +208,19 @@ class Zhao:
         i = np.log(grey[mask])
         n = i.size
         chroma = unit_chromaticity(image, self.floor)
-        d = grid_differences(mask)
-        dc = np.linalg.norm(d @ chroma[mask], axis=1)
-        omega = np.where(dc <= self.chroma_threshold, self.omega, 0.0)
-        g = d @ i
-        a = self.lambda_retinex * (d.T @ sp.diags(1.0 + omega) @ d)
-        b = self.lambda_retinex * (d.T @ (omega * g))
+        p, q = grid_pairs(mask)
+        c = chroma[mask]
+        omega = np.where(np.linalg.norm(c[q] - c[p], axis=1) <= self.chroma_threshold, self.omega, 0.0)
+        # Retinex term per pair, (1 + ω)(s_q − s_p)² − 2ω g (s_q − s_p) + const with g = i_q − i_p:
+        # the weighted grid Laplacian and its right-hand side, assembled as COO (duplicates summed).
+        w = self.lambda_retinex * (1.0 + omega)
+        wg = self.lambda_retinex * omega * (i[q] - i[p])
         bright = bright_pixels(grey, mask, self.bright_fraction)
-        a = a + sp.diags(self.lambda_absolute * bright.astype(np.float64))
-        b = b + self.lambda_absolute * bright * i
+        rows, cols, vals = [p, q, p, q], [p, q, q, p], [w, w, -w, -w]
+        rows.append(np.nonzero(bright)[0])
+        cols.append(rows[-1])
+        vals.append(np.full(rows[-1].size, self.lambda_absolute))
+        b = np.bincount(q, wg, n) - np.bincount(p, wg, n) + self.lambda_absolute * bright * i
         k = 0
         if self.lambda_texture > 0:
             labels = texture_groups(texture_descriptors(chroma, mask, self.window), self.n_groups,
@@ -225,14 +231,16 @@ class Zhao:
             if k:
                 # residual r_p − ρ_G = i_p − (s_p − σ_G) with σ_G = −ρ_G: a weighted graph Laplacian
                 # between pixel p and its group's node n + G (an M-matrix, as AMG likes).
-                e = sp.csr_matrix((np.concatenate([np.ones(m), -np.ones(m)]),
-                                   (np.tile(np.arange(m), 2), np.concatenate([members, n + hub]))),
-                                  shape=(m, n + k))
-                a = sp.block_diag([a, sp.csr_matrix((k, k))]) + self.lambda_texture * (e.T @ e)
-                b = np.concatenate([b, np.zeros(k)]) + self.lambda_texture * (e.T @ i[members])
+                lt = np.full(m, self.lambda_texture)
+                rows += [members, n + hub, members, n + hub]
+                cols += [members, n + hub, n + hub, members]
+                vals += [lt, lt, -lt, -lt]
+                b[members] += self.lambda_texture * i[members]
+                b = np.concatenate([b, -np.bincount(hub, self.lambda_texture * i[members], k)])
             log.debug("zhao: %d px, %d in %d texture groups, %.0f%% of pairs same chromaticity",
                       n, m, k, 100.0 * float((omega > 0).mean()) if omega.size else 0.0)
-        return i, sp.csr_matrix(a), np.asarray(b, np.float64), k
+        a = sp.csr_matrix((np.concatenate(vals), (np.concatenate(rows), np.concatenate(cols))), shape=(n + k, n + k))
+        return i, a, b, k
 
     def log_shading(self, image: np.ndarray, mask: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         """(log grey image i, log shading s) over the mask's pixels, row-major."""
