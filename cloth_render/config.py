@@ -185,9 +185,6 @@ class DrapeSection:
     # stiffened bands (Panel.bands: waistbands) are this many times the fabric's stiffness:
     # doubled, interfaced cloth that keeps a skirt's waist from stretching over the hips
     band_stiffness: float = bounded(10.0, 1.0, 1000.0)
-    # The simulation collides with the body's triangles within this distance of where the cloth
-    # goes (garments/collider.py); 0 = the whole body. The gates always use the whole body.
-    collider_margin_m: float = bounded(0.0, 0.0, 10.0)
     # Drape cache (shared across runs; relative = the project root). None: no cache.
     cache_dir: Optional[Path] = Path(".cache/drapes")
 

@@ -43,7 +43,6 @@ from cloth_render.config import DrapeSection
 from cloth_render.configio import to_dict
 from cloth_render.garments.assemble import PreparedOutfit, prepare_outfit
 from cloth_render.garments.body import BodySurface
-from cloth_render.garments.collider import near_cloth
 from cloth_render.garments.fabrics import Fabric, load_fabrics
 from cloth_render.garments.fit import measured_fit
 from cloth_render.garments.gates import GateReport, GateThresholds, measure, weld
@@ -258,10 +257,9 @@ def sew_job(prep: PreparedOutfit, body_frames: np.ndarray, body_faces: np.ndarra
     rest_body = np.asarray(body_frames[0], np.float64)
     if s.sew_inset_m > 0:  # a slimmer dress form: no seam is held open by a tight fit
         rest_body = rest_body - s.sew_inset_m * vertex_normals(rest_body, body_faces)
-    collider, collider_faces = near_cloth(rest_body[None], body_faces, prep.start, s.collider_margin_m)
-    frames = np.repeat(collider, max(1, s.sew_frames), axis=0)
+    frames = np.repeat(rest_body[None].astype(np.float32), max(1, s.sew_frames), axis=0)
     return ClothJob(start=start, rest=prep.rest, faces=prep.faces, sew_pairs=prep.sew_pairs,
-                    body_faces=collider_faces, body_frames=frames, cloth=cloth, collision=collision,
+                    body_faces=np.asarray(body_faces), body_frames=frames, cloth=cloth, collision=collision,
                     body_collision=body, gravity=s.sew_gravity,
                     record=tuple(range(len(frames) // 3, len(frames))), band=band_weights(prep.band))
 
@@ -294,10 +292,9 @@ def pose_job(prep: PreparedOutfit, wm: WeldMap, sewn: np.ndarray, body_frames: n
     # 1.25: edges between vertices at the offset dip below it on convex skin
     start = welded_start(rest, wm.faces, edges, lengths, BodySurface(body_frames[0], body_faces), layer,
                          1.25 * s.skin_offset_m, s.layer_spacing_m, s.start_relax_rounds)
-    collider, collider_faces = near_cloth(body_frames, body_faces, start, s.collider_margin_m)
-    frames = schedule(collider, s)
+    frames = schedule(body_frames, s)
     return ClothJob(start=start, rest=rest, faces=wm.faces, sew_pairs=np.zeros((0, 2), np.int32),
-                    body_faces=collider_faces, body_frames=frames, cloth=cloth, collision=collision,
+                    body_faces=np.asarray(body_faces), body_frames=frames, cloth=cloth, collision=collision,
                     body_collision=body, gravity=1.0, record=(len(frames) - 1,),
                     band=band_weights(wm.merge(prep.band[:, None])[:, 0]))
 
