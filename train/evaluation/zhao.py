@@ -25,9 +25,9 @@ if the RMS difference to it is <= `group_rms`, else no group; groups of one pixe
 
 Defaults: λ_l = 1, λ_t = 1, λ_a = 1000, ω = 100 and t = 0.01 are the paper's values as the public
 re-implementations carry them; the brightest 0.1 % and the k-means grouping (32 centres, RMS 0.02)
-are this implementation's stand-ins (docs/metric.md, "Zhao et al. 2012"). Solved with the Retinex
-machinery: pyamg's Ruge-Stuben hierarchy of the pixel block with the group nodes carried through
-every level, as the preconditioner of CG (solve_with_groups), or SuperLU (solver="direct").
+are this implementation's stand-ins (docs/metric.md, "Zhao et al. 2012"). Solved as Retinex is:
+classical (Ruge-Stuben) AMG from pyamg, here with the group nodes forced to be coarse points, as
+the preconditioner of CG (solve_with_groups), or SuperLU (solver="direct").
 Output as Retinex's: R = exp(r) times the pixel's chromaticity I / mean(I), S = grey / exp(r) in
 three channels, zero outside the mask.
 """
@@ -40,17 +40,21 @@ import warnings
 from dataclasses import dataclass
 
 import numpy as np
-import pyamg
 import scipy.ndimage as ndi
 import scipy.sparse as sp
 import scipy.sparse.linalg as spla
+from pyamg.classical.interpolate import classical_interpolation
+from pyamg.classical.split import RS as rs_splitting
 from pyamg.multilevel import MultilevelSolver
 from pyamg.relaxation.smoothing import change_smoothers
+from pyamg.strength import classical_strength_of_connection
 from scipy.cluster.vq import kmeans2
 
 from train.evaluation.baselines import REFERENCE_FLOOR, SOLVERS, compose, grid_pairs, mask_or_all, solve_spd
 
 log = logging.getLogger(__name__)
+MAX_COARSE = 500    # multigrid levels stop at this many pixel unknowns (as Retinex's)
+MAX_LEVELS = 12
 
 
 def unit_chromaticity(image: np.ndarray, floor: float) -> np.ndarray:
@@ -120,21 +124,23 @@ def bright_pixels(grey: np.ndarray, mask: np.ndarray, fraction: float) -> np.nda
     return out
 
 
-def solve_with_groups(a: sp.csr_matrix, b: np.ndarray, k: int, solver: str = "amg", tol: float = 1e-6) -> np.ndarray:
+def solve_with_groups(a: sp.csr_matrix, b: np.ndarray, k: int, solver: str = "amg", tol: float = 1e-7) -> np.ndarray:
     """x with a x = b, `a` SPD whose last k unknowns are the texture groups' nodes (dense rows).
 
-    amg: pyamg's Ruge-Stuben hierarchy of the pixel block a[:-k, :-k] (a grid Laplacian plus a
-    diagonal, as for Retinex), with the k group nodes kept as their own coarse unknowns on every
-    level (P = diag(P_pixels, I_k), Galerkin coarse operators), as a preconditioner for CG to a
-    relative residual `tol` (pyamg's own hierarchy of the whole matrix coarsens badly round the dense
-    rows: 15-35 s on a photo instead of ~2). direct: SuperLU of the pixel block and the k x k Schur
-    complement of the group nodes."""
+    amg: classical (Ruge-Stuben) AMG from pyamg's parts, as Retinex's solver, with the k group nodes
+    made coarse points on every level: classical strength (θ 0.25), RS splitting of the pixels
+    (second pass), group nodes added as C, classical interpolation of the whole matrix, so a pixel
+    interpolates from its group node too. As the preconditioner of CG to a relative residual `tol`:
+    ~8 iterations on a photo. (pyamg's ruge_stuben_solver on the whole matrix coarsens badly round
+    the dense rows, CG took 15-35 s; the pixel block's hierarchy with the group nodes carried by an
+    identity block needed ~24 iterations, twice the time.) direct: SuperLU of the pixel block and
+    the k x k Schur complement of the group nodes."""
     if solver not in SOLVERS:
         raise ValueError(f"solver must be one of {SOLVERS}, got {solver!r}")
     n = a.shape[0] - k
-    if k == 0:
-        return solve_spd(a, b, solver)
     if solver == "direct" or n < 64:
+        if k == 0:
+            return solve_spd(a, b, "direct")
         # SuperLU of the pixel block, the k group nodes by their Schur complement (k x k, dense):
         # factorising the whole matrix fills in along the dense rows.
         lu = spla.splu(sp.csc_matrix(a[:n, :n]))
@@ -143,19 +149,22 @@ def solve_with_groups(a: sp.csr_matrix, b: np.ndarray, k: int, solver: str = "am
         schur = a[n:, n:].toarray() - c.T @ y[:, 1:]
         hubs = np.linalg.solve(schur, b[n:] - c.T @ y[:, 0])
         return np.concatenate([y[:, 0] - y[:, 1:] @ hubs, hubs])
-    grid = pyamg.ruge_stuben_solver(sp.csr_matrix(a[:n, :n]), max_coarse=500)
-    levels, op = [], a
-    for lv in grid.levels[:-1]:
+    levels, op = [], sp.csr_matrix(a)
+    while op.shape[0] - k > MAX_COARSE and len(levels) < MAX_LEVELS:
+        strength = classical_strength_of_connection(op, theta=0.25)
+        m = op.shape[0] - k
+        pixels = rs_splitting(sp.csr_matrix(strength[:m, :m]), second_pass=True)
+        if pixels.all() or not pixels.any():
+            break
         level = MultilevelSolver.Level()
         level.A = op
-        level.P = sp.csr_matrix(sp.block_diag([lv.P, sp.identity(k)]))
-        level.R = sp.csr_matrix(level.P.T)
+        level.P = classical_interpolation(op, strength, np.concatenate([pixels, np.ones(k, pixels.dtype)]))
+        level.R = level.P.T.tocsr()
         levels.append(level)
-        op = sp.csr_matrix(level.R @ op @ level.P)
+        op = sp.csr_matrix(level.R @ op @ level.P)   # C points keep their order: the group nodes stay last
     level = MultilevelSolver.Level()
     level.A = op
-    levels.append(level)
-    ml = MultilevelSolver(levels, coarse_solver="splu")
+    ml = MultilevelSolver(levels + [level], coarse_solver="splu")
     change_smoothers(ml, ("gauss_seidel", {"sweep": "forward"}), ("gauss_seidel", {"sweep": "backward"}))
     x, info = ml.solve(b, tol=tol, accel="cg", maxiter=500, return_info=True)
     if info != 0:
@@ -178,7 +187,7 @@ class Zhao:
     seed: int = 0
     floor: float = REFERENCE_FLOOR
     solver: str = "amg"
-    tol: float = 1e-6                 # CG's relative residual (amg)
+    tol: float = 1e-7                 # CG's relative residual (amg): max |Δ log R| ~1e-4 of the direct solve
     accepts_mask = True
 
     def __post_init__(self):
