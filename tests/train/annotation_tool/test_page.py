@@ -8,7 +8,6 @@ import numpy as np
 import pytest
 
 from tests.helpers.annotation_photos import BOUNDARY_X, H, W, weak_annotation, write_json, write_photos
-from tests.helpers.browser import launch
 from train.annotation_tool.server import Running
 from train.annotation_tool.store import PhotoStore
 from train.evaluation import annotations as ann
@@ -16,17 +15,7 @@ from train.evaluation.autoannotate import AutoAnnotateConfig
 from train.evaluation.evaluate import evaluate_edge_metric, make_method, read_srgb_image
 from train.evaluation.metric import MetricConfig
 
-sync_api = pytest.importorskip("playwright.sync_api")
-RED_POLY = [(12, 17), (47, 17), (47, 72), (12, 72)]
-BLUE_POLY = [(52, 17), (97, 17), (97, 72), (52, 72)]
-
-
-@pytest.fixture(scope="module")
-def browser():
-    with sync_api.sync_playwright() as p:
-        b = launch(p)
-        yield b
-        b.close()
+from tests.train.annotation_tool.page_helpers import BLUE_POLY, RED_POLY, browser, sync_api  # noqa: F401
 
 
 @pytest.fixture
