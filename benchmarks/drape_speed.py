@@ -15,6 +15,8 @@ else the machine does falls on both arms alike, so the ratios hold on a shared m
 where the seconds do not. Each arm has its own drape cache and rows log under --out
 (`old.rows.jsonl`, `new.rows.jsonl`: the `garments rates` format, so `rates --compare` and
 `--summarize` read them), and a killed run resumes: a finished draw's row is reused.
+`--shard I/N` drapes only every N-th draw from the I-th (N processes, one per core, share one
+--out); a last run without it reuses every row and writes the verdict.
 
 Printed (and written to summary.json): median and mean seconds per outfit (wall, and CPU of
 this process: Blender's cloth runs in it), by garment count; gates passed; the draws a change
@@ -187,6 +189,16 @@ def sheet(draws, pairs, arms, n_frames: int, k: int, path: Path) -> None:
     stack(rows).save(path)
 
 
+def shard(text: str) -> tuple[int, int]:
+    try:
+        i, n = (int(x) for x in text.split("/"))
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"--shard {text!r}: expected I/N, e.g. 0/2") from None
+    if not 0 <= i < n:
+        raise argparse.ArgumentTypeError(f"--shard {text!r}: I must be in 0..N-1")
+    return i, n
+
+
 def main(argv=None) -> int:
     p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     p.add_argument("--config", default="pipelines/clointrinsics.yaml", help="pipeline YAML (its drape section)")
@@ -198,6 +210,8 @@ def main(argv=None) -> int:
     p.add_argument("--old", action="append", default=[], help="KEY=VALUE override of the old arm")
     p.add_argument("--new", action="append", default=[], help="KEY=VALUE override of the new arm")
     p.add_argument("--limit", type=int, default=None, help="only the first N draws (round-robin order)")
+    p.add_argument("--shard", type=shard, default=(0, 1), metavar="I/N",
+                   help="drape only draws I, I+N, I+2N, ... (parallel processes on one --out); no verdict")
     p.add_argument("--sheet", type=int, default=8, help="outfits drawn old | new into sheet.png (0: none)")
     p.add_argument("--out", type=Path, required=True, help="folder: caches, rows logs, summary.json")
     a = p.parse_args(argv)
@@ -215,14 +229,21 @@ def main(argv=None) -> int:
     else:
         plan = rates.plan(load_catalogue(), [], 0, a.outfits, a.seed)
         draws = [plan[i] for i in rates.round_robin(plan)][:a.limit]
+    k, n_shards = a.shard
     pairs = []
     for i, d in enumerate(draws):
-        order = ARMS if i % 2 == 0 else ARMS[::-1]   # alternate: neither arm always runs first
+        if i % n_shards != k:
+            continue
+        # alternate within this process: neither arm always runs first, nor always beside the
+        # same arm of a parallel shard
+        order = ARMS if (i // n_shards) % 2 == 0 else ARMS[::-1]
         got = {arm: drape_arm(d, arms[arm], n_frames, a.out / f"{arm}.rows.jsonl") for arm in order}
         pairs.append((got["old"], got["new"]))
         print(f"[{i + 1}/{len(draws)}] {got['old']['models']} {got['old']['pose']}: "
               f"old {got['old']['seconds']:.0f} s {'pass' if got['old']['passed'] else 'FAIL'}, "
               f"new {got['new']['seconds']:.0f} s {'pass' if got['new']['passed'] else 'FAIL'}", flush=True)
+    if n_shards > 1:
+        return 0    # the verdict needs every draw: a run without --shard writes it
     summary = summarize(pairs, arms)
     summary.update(config=a.config, old=summary["old"] | {"overrides": a.old},
                    new=summary["new"] | {"overrides": a.new})

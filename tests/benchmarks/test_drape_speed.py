@@ -82,3 +82,39 @@ def test_a_drape_whose_row_was_lost_is_draped_again(tmp_path, monkeypatch):
     r = bench.drape_arm(None, s, 30, log)
     assert r["seconds"] == 55.0 and len(calls) == 2   # not the 0.1 s of reading the cache
     assert bench.rates.read_log(log)["cd9"]["seconds"] == 55.0
+
+
+def test_shards_split_the_draws_and_a_last_run_reuses_every_row(tmp_path, monkeypatch):
+    seen = []
+
+    def fake_drape_one(d, settings, n_frames, logged):
+        arm = Path(settings.cache_dir).parent.name
+        key = f"{arm}-{d.name}-{d.seed}"
+        if logged and key in logged:
+            return {**logged[key], "reused": True}
+        seen.append((d.name, d.seed, arm))
+        return row(key, d.name, 30.0 if arm == "old" else 10.0)
+
+    monkeypatch.setattr(bench.rates, "drape_one", fake_drape_one)
+    common = ["--outfits", "17", "--limit", "6", "--new", "drape.settle_frames=20", "--sheet", "0",
+              "--out", str(tmp_path)]
+    for k in (0, 1):
+        assert bench.main(common + ["--shard", f"{k}/2"]) == 0
+    assert not (tmp_path / "summary.json").exists()       # a shard writes no verdict
+    draws = [(n, s) for n, s, _ in seen]
+    assert len(seen) == 12 and len(set(seen)) == 12        # 6 draws x 2 arms, none twice
+    assert all(draws.count(d) == 2 for d in draws)
+    first = [seen[i][2] for i in range(0, 12, 2)]          # the arm each draw started with
+    assert first == ["old", "new", "old", "old", "new", "old"]   # alternating within each shard
+    seen.clear()
+    assert bench.main(common) == 0
+    assert not seen                                        # every row reused
+    s = __import__("json").loads((tmp_path / "summary.json").read_text())
+    assert s["old"]["draws"] == 6 and s["median_ratio"] == pytest.approx(1 / 3)
+
+
+@pytest.mark.parametrize("bad", ["2/2", "x", "1/0", "-1/2"])
+def test_a_bad_shard_is_one_clear_error(bad, tmp_path, capsys):
+    with pytest.raises(SystemExit):
+        bench.main(["--new", "drape.settle_frames=20", "--shard", bad, "--out", str(tmp_path)])
+    assert "--shard" in capsys.readouterr().err
