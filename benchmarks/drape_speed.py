@@ -94,9 +94,35 @@ def drape_arm(d, s, n_frames: int, log: Path) -> dict:
         row = rates.drape_one(d, s, n_frames, logged)
     if not row.get("reused"):
         row["cpu_s"] = round(cpu_s() - c0, 1)
+        meshes = cached_meshes(s, row["key"]) if row["passed"] else None
+        if meshes:      # in the row, so the verdict needs no cache (a new machine keeps only the logs)
+            row["folds"] = fold_stats(meshes)
         with open(log, "a") as f:
             f.write(json.dumps(row) + "\n")
     return row
+
+
+def draw_key(d, s, n_frames: int) -> str:
+    """The drape key a draw has at settings s (as rates.drape_one computes it)."""
+    from cloth_render.avatars import get_model
+    from cloth_render.garments.drape import drape_key
+
+    model = get_model()
+    return drape_key(d.outfit, model.transition(d.body, d.pose, n_frames), model.faces, s, d.seed)
+
+
+def logged_arm(d, s, n_frames: int, log: Path) -> dict | None:
+    """This draw's row of the log, or None where it has none (drapes nothing)."""
+    row = rates.read_log(log).get(draw_key(d, s, n_frames))
+    return None if row is None else {**row, "reused": True}
+
+
+def row_folds(s, row: dict) -> dict | None:
+    """The row's fold detail: logged with it, or else from the drape cache."""
+    if "folds" in row:
+        return row["folds"]
+    meshes = cached_meshes(s, row["key"])
+    return fold_stats(meshes) if meshes else None
 
 
 def cached_meshes(s, key: str) -> list[tuple[np.ndarray, np.ndarray]] | None:
@@ -130,9 +156,9 @@ def summarize(pairs: list[tuple[dict, dict]], arms: dict) -> dict:
     folds = []
     for old, new in pairs:
         if old["passed"] and new["passed"]:
-            mo, mn = cached_meshes(arms["old"], old["key"]), cached_meshes(arms["new"], new["key"])
-            if mo and mn:
-                folds.append((fold_stats(mo), fold_stats(mn)))
+            fo, fn = row_folds(arms["old"], old), row_folds(arms["new"], new)
+            if fo and fn:
+                folds.append((fo, fn))
     if folds:
         def ratio(k):   # None where the old value is 0 on every draw (no ratio to take)
             r = [f[1][k] / f[0][k] for f in folds if f[0][k] > 0]
@@ -146,7 +172,8 @@ def summarize(pairs: list[tuple[dict, dict]], arms: dict) -> dict:
 
 def report(s: dict) -> str:
     o, n = s["old"], s["new"]
-    lines = [f"{o['draws']} draws, side by side",
+    of = f" of the plan's {s['plan_draws']} (a partial verdict)" if s.get("plan_draws", o["draws"]) != o["draws"] else ""
+    lines = [f"{o['draws']} draws{of}, side by side",
              f"seconds per outfit, median: old {o['median_s']:.1f}, new {n['median_s']:.1f} (ratio {s['median_ratio']:.2f})",
              f"seconds per outfit, mean:   old {o['mean_s']:.1f}, new {n['mean_s']:.1f} (ratio {s['mean_ratio']:.2f})"]
     if "median_cpu_ratio" in s:
@@ -212,6 +239,9 @@ def main(argv=None) -> int:
     p.add_argument("--limit", type=int, default=None, help="only the first N draws (round-robin order)")
     p.add_argument("--shard", type=shard, default=(0, 1), metavar="I/N",
                    help="drape only draws I, I+N, I+2N, ... (parallel processes on one --out); no verdict")
+    p.add_argument("--logged-only", action="store_true",
+                   help="drape nothing: the verdict over the draws both arms' rows logs already hold "
+                        "(a partial one, saying how many; rows carry their fold detail, so no cache is needed)")
     p.add_argument("--sheet", type=int, default=8, help="outfits drawn old | new into sheet.png (0: none)")
     p.add_argument("--out", type=Path, required=True, help="folder: caches, rows logs, summary.json")
     a = p.parse_args(argv)
@@ -237,15 +267,22 @@ def main(argv=None) -> int:
         # alternate within this process: neither arm always runs first, nor always beside the
         # same arm of a parallel shard
         order = ARMS if (i // n_shards) % 2 == 0 else ARMS[::-1]
-        got = {arm: drape_arm(d, arms[arm], n_frames, a.out / f"{arm}.rows.jsonl") for arm in order}
+        if a.logged_only:
+            got = {arm: logged_arm(d, arms[arm], n_frames, a.out / f"{arm}.rows.jsonl") for arm in order}
+            if None in got.values():
+                continue
+        else:
+            got = {arm: drape_arm(d, arms[arm], n_frames, a.out / f"{arm}.rows.jsonl") for arm in order}
         pairs.append((got["old"], got["new"]))
         print(f"[{i + 1}/{len(draws)}] {got['old']['models']} {got['old']['pose']}: "
               f"old {got['old']['seconds']:.0f} s {'pass' if got['old']['passed'] else 'FAIL'}, "
               f"new {got['new']['seconds']:.0f} s {'pass' if got['new']['passed'] else 'FAIL'}", flush=True)
     if n_shards > 1:
         return 0    # the verdict needs every draw: a run without --shard writes it
+    if not pairs:
+        raise SystemExit(f"error: no draw has rows in both {a.out}/old.rows.jsonl and new.rows.jsonl")
     summary = summarize(pairs, arms)
-    summary.update(config=a.config, old=summary["old"] | {"overrides": a.old},
+    summary.update(config=a.config, plan_draws=len(draws), old=summary["old"] | {"overrides": a.old},
                    new=summary["new"] | {"overrides": a.new})
     (a.out / "summary.json").write_text(json.dumps(summary, indent=1))
     print(report(summary))

@@ -71,17 +71,18 @@ def test_a_drape_whose_row_was_lost_is_draped_again(tmp_path, monkeypatch):
         path = bench.cache_file(settings, key)
         cached = path.is_file()
         if not cached:
-            path.parent.mkdir(parents=True, exist_ok=True)
-            path.write_bytes(b"x")
+            cache(settings.cache_dir, key, 0.1)
         return row(key, "dress", 0.1 if cached else 55.0) | {"cached": cached}
 
     monkeypatch.setattr(bench.rates, "drape_one", fake_drape_one)
-    bench.cache_file(s, "cd9").parent.mkdir(parents=True)
-    bench.cache_file(s, "cd9").write_bytes(b"x")     # a drape from a run killed before its row
+    cache(s.cache_dir, "cd9", 0.1)                   # a drape from a run killed before its row
     log = tmp_path / "new.rows.jsonl"
     r = bench.drape_arm(None, s, 30, log)
     assert r["seconds"] == 55.0 and len(calls) == 2   # not the 0.1 s of reading the cache
-    assert bench.rates.read_log(log)["cd9"]["seconds"] == 55.0
+    logged = bench.rates.read_log(log)["cd9"]
+    assert logged["seconds"] == 55.0
+    # the row carries its fold detail: a verdict on another machine needs no cache
+    assert logged["folds"]["curvature_per_m"] == pytest.approx(1 / (2 * 0.1), rel=0.05)
 
 
 def test_shards_split_the_draws_and_a_last_run_reuses_every_row(tmp_path, monkeypatch):
@@ -111,6 +112,26 @@ def test_shards_split_the_draws_and_a_last_run_reuses_every_row(tmp_path, monkey
     assert not seen                                        # every row reused
     s = __import__("json").loads((tmp_path / "summary.json").read_text())
     assert s["old"]["draws"] == 6 and s["median_ratio"] == pytest.approx(1 / 3)
+
+
+def test_logged_only_gives_a_partial_verdict_and_drapes_nothing(tmp_path, monkeypatch, capsys):
+    def fake_drape_one(d, settings, n_frames, logged):
+        arm = Path(settings.cache_dir).parent.name
+        return row(f"{arm}-{d.name}-{d.seed}", d.name, 30.0 if arm == "old" else 12.0)
+
+    monkeypatch.setattr(bench.rates, "drape_one", fake_drape_one)
+    common = ["--outfits", "17", "--limit", "6", "--new", "drape.settle_frames=20", "--sheet", "0",
+              "--out", str(tmp_path)]
+    assert bench.main(common + ["--shard", "1/2"]) == 0       # draws 1, 3, 5 of 6
+    monkeypatch.setattr(bench.rates, "drape_one", lambda *a: pytest.fail("--logged-only draped"))
+    monkeypatch.setattr(bench, "draw_key", lambda d, s, n: f"{Path(s.cache_dir).parent.name}-{d.name}-{d.seed}")
+    assert bench.main(common + ["--logged-only"]) == 0
+    s = __import__("json").loads((tmp_path / "summary.json").read_text())
+    assert (s["old"]["draws"], s["plan_draws"]) == (3, 6) and s["median_ratio"] == pytest.approx(0.4)
+    assert "3 draws of the plan's 6 (a partial verdict)" in capsys.readouterr().out
+    (tmp_path / "new.rows.jsonl").unlink()
+    with pytest.raises(SystemExit, match="no draw has rows in both"):
+        bench.main(common + ["--logged-only"])
 
 
 @pytest.mark.parametrize("bad", ["2/2", "x", "1/0", "-1/2"])
