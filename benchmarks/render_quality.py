@@ -145,7 +145,7 @@ def run_scenes(args) -> tuple[list[dict], dict]:
     from cloth_render.avatars.model import get_model
     from cloth_render.blender.scene import BlenderScene
     from cloth_render.dataset.passes import Pass
-    from cloth_render.pipeline.drape_jobs import simulate_group
+    from cloth_render.pipeline.drape_jobs import draped_scene, panel_groups, simulate_group
     from cloth_render.sample import compose
     from cloth_render.sample.spec import Libraries, draw_variant
 
@@ -164,13 +164,12 @@ def run_scenes(args) -> tuple[list[dict], dict]:
         if out.spec is None:
             print(f"drape group {group} failed its gates ({out.reasons}); skipping {len(indices)} scene(s)")
             continue
-        ds = compose.build_scene(out.body, av.faces, av.uv[av.face_uv], out.result.garments,
-                                 compose.thickness_of(out.spec.outfit))
+        ds = draped_scene(out, av)
         bs = BlenderScene(ds.desc, cfg.render, tuple(Pass(p) for p in cfg.render.passes))
-        groups = tuple(int(g.panel_group.max()) + 1 if len(g.panel_group) else 1 for g in out.result.garments)
+        groups, items = panel_groups(out), tuple(ds.item_parts.items())
         try:
             for i in indices:
-                v = draw_variant(cfg, libs, i, out.spec, groups)
+                v = draw_variant(cfg, libs, i, out.spec, groups, 0, items)
                 var, _ = compose.variant(out.spec, v, ds, libs.textures, cfg.render.resolution)
                 if done[i].exists():
                     rows += json.loads(done[i].read_text())

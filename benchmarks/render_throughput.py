@@ -85,7 +85,7 @@ def naive_one(args, index: int, cache: Path) -> None:
     from cloth_render.blender.scene import BlenderScene
     from cloth_render.dataset import intrinsics
     from cloth_render.dataset.passes import Pass
-    from cloth_render.pipeline.drape_jobs import simulate_group
+    from cloth_render.pipeline.drape_jobs import draped_scene, panel_groups, simulate_group
     from cloth_render.sample import compose
     from cloth_render.sample.spec import Libraries, draw_variant, group_of
 
@@ -97,12 +97,11 @@ def naive_one(args, index: int, cache: Path) -> None:
     from cloth_render.avatars.model import get_model
 
     av = get_model()
-    ds = compose.build_scene(out.body, av.faces, av.uv[av.face_uv], out.result.garments,
-                             compose.thickness_of(out.spec.outfit))
+    ds = draped_scene(out, av)
     passes = tuple(Pass(p) for p in cfg.render.passes)
     bs = BlenderScene(ds.desc, cfg.render, passes)
-    groups = tuple(int(g.panel_group.max()) + 1 for g in out.result.garments)
-    v = draw_variant(cfg, libs, index, out.spec, groups)
+    groups, items = panel_groups(out), tuple(ds.item_parts.items())
+    v = draw_variant(cfg, libs, index, out.spec, groups, 0, items)
     var, _ = compose.variant(out.spec, v, ds, libs.textures, cfg.render.resolution)
     bs.apply(var)
     p = bs.render().passes
@@ -134,7 +133,7 @@ def bound(args, tmp: Path) -> dict:
     from cloth_render.blender.render import render_discard
     from cloth_render.blender.scene import BlenderScene
     from cloth_render.dataset.passes import Pass
-    from cloth_render.pipeline.drape_jobs import simulate_group
+    from cloth_render.pipeline.drape_jobs import draped_scene, panel_groups, simulate_group
     from cloth_render.sample import compose
     from cloth_render.sample.spec import Libraries, draw_variant
 
@@ -142,12 +141,11 @@ def bound(args, tmp: Path) -> dict:
     libs = Libraries.load(cfg)
     out = simulate_group(cfg, libs, 0)
     av = get_model()
-    ds = compose.build_scene(out.body, av.faces, av.uv[av.face_uv], out.result.garments,
-                             compose.thickness_of(out.spec.outfit))
+    ds = draped_scene(out, av)
     bs = BlenderScene(ds.desc, cfg.render, tuple(Pass(p) for p in cfg.render.passes))
-    groups = tuple(int(g.panel_group.max()) + 1 for g in out.result.garments)
-    variants = [compose.variant(out.spec, draw_variant(cfg, libs, i, out.spec, groups), ds, libs.textures,
-                                cfg.render.resolution)[0] for i in range(args.bound)]
+    groups, items = panel_groups(out), tuple(ds.item_parts.items())
+    variants = [compose.variant(out.spec, draw_variant(cfg, libs, i, out.spec, groups, 0, items), ds,
+                                libs.textures, cfg.render.resolution)[0] for i in range(args.bound)]
     bs.apply(variants[0])
     render_discard(bs.scene)                     # warm-up: kernels, BVH, images
     t0 = time.perf_counter()

@@ -218,13 +218,15 @@ class DrapeSection:
 
 @dataclass(frozen=True)
 class AccessorySection:
-    """Hair, shoes, bags, hats, scarves (cloth_render/accessories/spec.py). Not yet in RunConfig:
-    adding it there changes every run's content hash, so it goes in when the generator uses it."""
+    """Hair, shoes, bags, hats, scarves: drawn per drape (cloth_render/sample/accessories.py),
+    fitted after the drape (cloth_render/accessories/place.py), rendered diffuse."""
     hair: bool = True
     shoes: bool = True
     bags: bool = True
     hats: bool = True
-    scarves: bool = True
+    # Scarves need the cloth simulation (a strip round the neck), which does not make them yet:
+    # on, the spec draws one at the measured odds and nothing is built (docs/accessories.md).
+    scarves: bool = False
     # None: the odds measured on CCP training photos (odds file); else this chance per drape
     bag_odds: Optional[float] = bounded(None, 0.0, 1.0)
     hat_odds: Optional[float] = bounded(None, 0.0, 1.0)
@@ -243,6 +245,7 @@ class RunConfig:
     textures: TextureSection = field(default_factory=TextureSection)
     stitching: StitchingSection = field(default_factory=StitchingSection)
     drape: DrapeSection = field(default_factory=DrapeSection)
+    accessories: AccessorySection = field(default_factory=AccessorySection)
 
     def to_dict(self) -> dict:
         return to_dict(self)

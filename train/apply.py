@@ -106,7 +106,8 @@ def _common(p: argparse.ArgumentParser) -> None:
     g = p.add_argument_group("the garment (exactly one)")
     g.add_argument("--mask", type=Path, help="mask image of the photo's size (first channel, or alpha)")
     g.add_argument("--label", help="parsing label name, group (upper-clothes, dress, ...) or 'person'")
-    g.add_argument("--seg", help="segmentation id of a rendered sample (1 skin, 2.. garments) or 'all'")
+    g.add_argument("--seg", help="segmentation id of a rendered sample (1 skin, 2.. garments, "
+                                 "10+ accessories: 'labels' in its JSON) or 'all'")
     p.add_argument("--method", default=DEFAULT_METHOD,
                    help=f"decomposition (default {DEFAULT_METHOD}): retinex[:T], retinex-color[:TG,TC], "
                         "zhao[:T], image-as-R, grey-as-S, ground-truth, clothinnet:CKPT or a .pt path")

@@ -31,20 +31,27 @@ def _box(centre, axes, half) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     return prism(ring(1.0), ring(-1.0), 3)
 
 
-def _slide(centre, axes, half, aways, body: np.ndarray) -> np.ndarray:
+def _slide(centre, axes, half, aways, body: np.ndarray, steps: int = 80) -> np.ndarray:
     """The nearest of the box centres, moved along one of `aways` in 5 mm steps, where no body
     point is inside the box grown by the clearance (an arm beside the hip pushes a bag on)."""
     best = None
-    body = body[np.linalg.norm(body - np.asarray(centre), axis=1) < 0.8]
+    centre = np.asarray(centre, np.float64)
+    body = body[np.linalg.norm(body - centre, axis=1) < 0.8]
+    lim = np.asarray(half) + CLEARANCE_M
+    k = np.arange(steps)
     for away in aways:
         away = np.asarray(away, np.float64) / np.linalg.norm(away)
-        for k in range(80):
-            c = np.asarray(centre, np.float64) + 0.005 * k * away
-            local = (body - c) @ axes.T
-            if not (np.abs(local) < np.asarray(half) + CLEARANCE_M).all(axis=1).any():
-                if best is None or k < best[0]:
-                    best = (k, c)
-                break
+        # a point's box coordinates are linear in the step: local(k) = l0 - k d; it is inside
+        # for the k where every |l0 - k d| < lim, an interval per point
+        l0, d = (body - centre) @ axes.T, 0.005 * (axes @ away)
+        with np.errstate(divide="ignore", invalid="ignore"):
+            a, b = (l0 - lim) / d, (l0 + lim) / d
+        lo = np.where(d != 0, np.minimum(a, b), np.where(np.abs(l0) < lim, -np.inf, np.inf)).max(axis=1)
+        hi = np.where(d != 0, np.maximum(a, b), np.where(np.abs(l0) < lim, np.inf, -np.inf)).min(axis=1)
+        covered = ((k[None, :] > lo[:, None]) & (k[None, :] < hi[:, None])).any(axis=0)
+        free = np.flatnonzero(~covered)
+        if len(free) and (best is None or free[0] < best[0]):
+            best = (int(free[0]), centre + 0.005 * free[0] * away)
     if best is None:
         raise RuntimeError("no place for the bag within 40 cm of its start")
     return best[1]
@@ -69,13 +76,18 @@ def _path(*points, n: int = 24) -> np.ndarray:
     return np.concatenate(segs + [p[-1:]])
 
 
-def build_bag(kind: str, posed: np.ndarray, anatomy: Anatomy, side: str = "L") -> ItemMesh:
+def build_bag(kind: str, posed: np.ndarray, anatomy: Anatomy, side: str = "L",
+              cloth: list[tuple[np.ndarray, np.ndarray]] = ()) -> ItemMesh:
+    """cloth: the draped garments (vertices, faces), which the bag body slides clear of as it
+    does of the skin (the straps are pushed out of the cloth by the caller, accessories/place.py)."""
     if kind not in SIZES:
         raise ValueError(f"bag {kind!r} is not one of {sorted(SIZES)}")
     v = np.asarray(posed, np.float64)
     sign = 1.0 if side == "L" else -1.0
     surface = BodySurface(v, anatomy.faces)
     skin = surface_points(v, anatomy.faces, np.arange(len(v)), level=3)   # on the faces, not just corners
+    if len(cloth):
+        skin = np.concatenate([skin] + [surface_points(cv, cf, np.arange(len(cv)), level=2) for cv, cf in cloth])
     half = 0.5 * np.array(SIZES[kind])
     sh_ids = np.flatnonzero([b in (f"clavicle.{side}", f"shoulder01.{side}", f"upperarm01.{side}") for b in anatomy.bone])
     shoulder = v[sh_ids[np.argmax(v[sh_ids, 2])]]

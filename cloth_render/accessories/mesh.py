@@ -151,9 +151,13 @@ class TriangleSurface:
         self.k = min(k, len(self.tri))
 
     def signed_distance(self, points: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        sd, normal, _, _ = self._nearest(np.asarray(points, np.float64))
+        return sd, normal
+
+    def _nearest(self, p: np.ndarray):
+        """-> signed distance, the deciding face's normal, that face, the closest point on it."""
         from trimesh.triangles import closest_point
 
-        p = np.asarray(points, np.float64)
         _, cand = self.tree.query(p, k=self.k)
         cand = cand.reshape(len(p), -1)
         q = closest_point(self.tri[cand.ravel()], np.repeat(p, cand.shape[1], axis=0)).reshape(len(p), -1, 3)
@@ -166,7 +170,54 @@ class TriangleSurface:
         rows = np.arange(len(p))
         face = cand[rows, best]
         side = dots[rows, best]
-        return np.where(side < 0, -d[rows, best], d[rows, best]), self.normal[face]
+        dist = d[rows, best]
+        return np.where(side < 0, -dist, dist), self.normal[face], face, q[rows, best]
+
+
+class ClothSurface(TriangleSurface):
+    """TriangleSurface of an open sheet (a draped garment): inside only squarely behind the cloth.
+
+    A closed surface has an inside everywhere; a garment has one only behind its faces. Hair
+    above a neckline, or a hand below a cuff, is closest to the cloth's open edge, and the
+    normal there says nothing about which side it is on: such points count as outside. A point
+    whose closest point on the sheet is on a boundary edge (an edge of one face) is outside."""
+
+    def __init__(self, vertices: np.ndarray, faces: np.ndarray, k: int = 16):
+        super().__init__(vertices, faces, k)
+        f = np.asarray(faces)
+        self.faces = f
+        edges = np.sort(np.concatenate([f[:, [1, 2]], f[:, [2, 0]], f[:, [0, 1]]]), axis=1)
+        uniq, count = np.unique(edges, axis=0, return_counts=True)
+        self.n_vertices = int(f.max()) + 1 if len(f) else 0
+        border = uniq[count == 1]
+        self.border_edge = np.sort(border[:, 0].astype(np.int64) * self.n_vertices + border[:, 1])
+        self.border_vertex = np.zeros(self.n_vertices, bool)
+        self.border_vertex[border.ravel()] = True
+
+    def signed_distance(self, points: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        p = np.asarray(points, np.float64)
+        sd, normal, face, q = self._nearest(p)
+        inside = np.flatnonzero(sd < 0)
+        if len(inside):
+            sd[inside] = np.where(self._on_border(face[inside], q[inside]), -sd[inside], sd[inside])
+        return sd, normal
+
+    def _on_border(self, face: np.ndarray, q: np.ndarray, eps: float = 1e-6) -> np.ndarray:
+        """Whether q (on the face) lies on one of the sheet's boundary edges or border corners."""
+        from trimesh.triangles import points_to_barycentric
+
+        bary = points_to_barycentric(self.tri[face], q)
+        corner = self.faces[face]
+        out = np.zeros(len(face), bool)
+        for i in range(3):          # barycentric i ~ 0: q is on the edge opposite corner i
+            on = bary[:, i] < eps
+            j, k = corner[:, (i + 1) % 3], corner[:, (i + 2) % 3]
+            edge = np.minimum(j, k).astype(np.int64) * self.n_vertices + np.maximum(j, k)
+            out |= on & np.isin(edge, self.border_edge)
+        # q at a corner (two barycentrics ~ 0) that is on the border
+        at = (bary > 1 - eps)
+        out |= (at & self.border_vertex[corner]).any(axis=1)
+        return out
 
 
 def clearance(item: ItemMesh, surface: "BodySurface | TriangleSurface") -> float:
@@ -179,13 +230,22 @@ def clearance(item: ItemMesh, surface: "BodySurface | TriangleSurface") -> float
 
 
 def push_out(item: ItemMesh, surface: BodySurface, clearance_m: float, reach_m: float = np.inf,
-             iterations: int = 8) -> ItemMesh:
+             iterations: int = 8, along: "BodySurface | TriangleSurface | None" = None) -> ItemMesh:
     """Move the item's vertices that are closer than clearance_m to a surface out along its normal.
 
     reach_m: only points whose nearest surface vertex is within this distance move, so a
     surface that covers part of the body (a draped garment) pushes the hair lying on it and
     not the hair on the far side of the head. This is how long hair is laid over a draped
-    garment: hair built on the body, then push_out(hair, BodySurface(garment), gap, 0.05)."""
+    garment: hair built on the body, then push_out(hair, ClothSurface(garment), gap, 0.05, along=body).
+
+    along: push along this surface's normal instead of the surface's own. A garment's normal
+    at a fold, a sleeve or a collar can point anywhere; the body's points away from the body,
+    which is the way out of every layer that lies on it, so an item is never pushed into the
+    skin on its way out of the cloth. Each step then moves by at least 1 mm (the two normals
+    can be far apart) and several steps may be needed."""
+    def direction(q, n):
+        return n if along is None else along.signed_distance(q)[1]
+    floor = 0.0 if along is None else 0.001
     p = np.array(item.vertices, np.float64)
     for _ in range(iterations):
         sd, n = surface.signed_distance(p)
@@ -193,7 +253,7 @@ def push_out(item: ItemMesh, surface: BodySurface, clearance_m: float, reach_m: 
         bad = (sd < clearance_m) & near
         if not bad.any():
             break
-        p[bad] += n[bad] * (clearance_m - sd[bad])[:, None]
+        p[bad] += direction(p[bad], n[bad]) * np.maximum(clearance_m - sd[bad], floor)[:, None]
     # a face bridging a thin part (a forearm under a strap) can dip in between its corners:
     # its corners move out by the deficit at its centre or edge midpoints
     f = item.faces
@@ -207,7 +267,8 @@ def push_out(item: ItemMesh, surface: BodySurface, clearance_m: float, reach_m: 
             break
         push, count = np.zeros_like(p), np.zeros(len(p))
         corners = f[owner[bad]].ravel()
-        np.add.at(push, corners, np.repeat(n[bad] * (clearance_m - sd[bad])[:, None], 3, axis=0))
+        step = direction(samples[bad], n[bad]) * np.maximum(clearance_m - sd[bad], floor)[:, None]
+        np.add.at(push, corners, np.repeat(step, 3, axis=0))
         np.add.at(count, corners, 1.0)
         p += push / np.maximum(count, 1.0)[:, None]
     return item.moved(p)

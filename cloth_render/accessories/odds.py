@@ -16,6 +16,7 @@ reads (load_odds); the photos are only needed to remake it. Only CCP training ph
 from __future__ import annotations
 
 import argparse
+import functools
 import sys
 from dataclasses import dataclass
 from pathlib import Path
@@ -116,7 +117,9 @@ class Odds:
     path: str = ""
 
 
+@functools.lru_cache(maxsize=8)
 def load_odds(path: Path = ODDS_YAML) -> Odds:
+    """The odds file at `path` (read once per process: every drape draw asks for it)."""
     data = load_mapping(path, "odds file")
     try:
         n = int(data["n_photos"])

@@ -132,6 +132,7 @@ def summary_lines(st: dict, families: Counter) -> list[str]:
         f"from {len(families)} families; poses: {len(st['pose'])}; Monk skin tones: {len(st['skin_tone'])}",
         "- fit (measured ease at chest or hip, cloth_render/garments/fit.py): "
         + (", ".join(f"{k} {v}" for k, v in sorted(st["fit"].items())) or "not recorded (older run)"),
+        f"- {card_stats.accessory_line(st)}",
         "- software: " + ", ".join(f"{k} {v}" for k, v in sorted(st["versions"].items())),
     ]
 

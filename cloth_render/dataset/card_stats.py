@@ -32,7 +32,8 @@ def collect(root: Path) -> dict:
     st = {"garment_type": Counter(), "texture": Counter(), "pose": Counter(), "lights": Counter(),
           "seconds_cycles": [], "resolution": Counter(), "spp": Counter(), "denoise": Counter(),
           "seconds_denoise": [], "versions": {}, "fit": Counter(), "skin_tone": Counter(), "ages": [],
-          "identity": [], "split": Counter(), "shard_splits": {}, "sample": None}
+          "identity": [], "split": Counter(), "shard_splits": {}, "sample": None,
+          "accessory": Counter(), "accessory_dropped": Counter()}
     published = progress.progress(root).published
     for path in published:
         here = set()
@@ -49,6 +50,12 @@ def collect(root: Path) -> dict:
             for f in meta.get("fit", []):     # older runs: no measured fit; external meshes: none
                 if "class" in f:
                     st["fit"][f"{f['class']} ({f['at']})"] += 1
+            acc = meta.get("accessories") or {}     # older runs: none
+            for it in acc.get("items", []):
+                st["accessory"][f"{it['kind']}: {it['name']}"] += 1
+            for why in acc.get("dropped", []):
+                st["accessory_dropped"][why.split(":")[0]] += 1
+            st["accessory"]["(samples)"] += 1 if "items" in acc else 0
             body = spec["drape"]["body"]
             if "age" in body.get("phenotype", {}):
                 st["ages"].append(float(body["phenotype"]["age"]))
@@ -73,6 +80,25 @@ def collect(root: Path) -> dict:
     st["published"] = published
     st["bytes"] = sum(p.stat().st_size for p in published)
     return st
+
+
+def accessory_line(st: dict) -> str:
+    """Samples with each accessory kind, and the item names (accessories/place.py)."""
+    c = st.get("accessory", Counter())
+    n = c.get("(samples)", 0)
+    if not n:
+        return "accessories: none recorded (older run, or switched off)"
+    kinds = Counter()
+    for k, v in c.items():
+        if k != "(samples)":
+            kinds[k.split(":")[0]] += v
+    names = ", ".join(f"{k.split(': ')[1]} {v}" for k, v in sorted(c.items()) if k != "(samples)")
+    dropped = st.get("accessory_dropped", Counter())
+    tail = ("; tries that failed the gate (a fallback followed or the item was left off): "
+            + ", ".join(f"{k} {v}" for k, v in sorted(dropped.items()))) if dropped else ""
+    return (f"accessories, samples of {n} wearing each: "
+            + ", ".join(f"{k} {v} ({100 * v / n:.0f} %)" for k, v in sorted(kinds.items()))
+            + f" ({names}){tail}")
 
 
 def split_line(st: dict) -> str:

@@ -16,7 +16,7 @@ class Pass(str, Enum):
     ALBEDO = "albedo"        # Cycles Diffuse Color, premultiplied by coverage
     SHADING = "shading"      # Diffuse Direct + Indirect; image = albedo * shading per channel
     ALPHA = "alpha"          # coverage of the film (0 = background)
-    SEGMENTATION = "seg"     # uint8 labels: 0 background, 1 skin, 2.. garments in outfit order
+    SEGMENTATION = "seg"     # uint8 labels: 0 background, 1 skin, 2-9 garments in outfit order, 10+ accessories
     NORMAL = "normal"        # world-space unit normals (Z-up)
     DEPTH = "depth"          # camera-space distance along the view axis, metres; 0 = background
     UV = "uv"                # garment UV (flat coordinates, metres); only when asked for
@@ -86,7 +86,18 @@ DEFAULT_PASSES: tuple[Pass, ...] = (
 
 SEG_BACKGROUND = 0
 SEG_SKIN = 1
-SEG_FIRST_GARMENT = 2
+SEG_FIRST_GARMENT = 2          # garments in outfit order: 2, 3, ... up to SEG_LAST_GARMENT
+SEG_LAST_GARMENT = 9
+# one label per accessory kind (cloth_render/accessories/place.py); the sample JSON names them too
+SEG_ACCESSORIES = {"hair": 10, "shoes": 11, "bag": 12, "hat": 13, "scarf": 14}
+
+
+def seg_names(n_garments: int, kinds=()) -> dict[int, str]:
+    """Label value -> what it is, for one sample's segmentation (its JSON's "labels")."""
+    out = {SEG_BACKGROUND: "background", SEG_SKIN: "skin"}
+    out.update({SEG_FIRST_GARMENT + i: f"garment{i}" for i in range(n_garments)})
+    out.update({SEG_ACCESSORIES[k]: k for k in kinds})
+    return out
 
 
 def spec(p: Pass | str) -> PassSpec:

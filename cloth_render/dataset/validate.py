@@ -23,7 +23,7 @@ import yaml
 from cloth_render import logs, pathargs
 from cloth_render.dataset import intrinsics, runlock, shards
 from cloth_render.dataset.progress import progress as published_view
-from cloth_render.dataset.passes import PASSES, SEG_FIRST_GARMENT, Pass, Storage
+from cloth_render.dataset.passes import PASSES, SEG_FIRST_GARMENT, SEG_LAST_GARMENT, Pass, Storage
 
 log = logging.getLogger(__name__)
 
@@ -113,7 +113,7 @@ def check_sample(key: str, members: dict[str, bytes], passes: tuple[Pass, ...],
         seg = p[Pass.SEGMENTATION]
         if (seg[fg] == 0).mean() > 0.01:
             return "coverage", f"{100 * (seg[fg] == 0).mean():.1f} % of foreground pixels have no label"
-        if not (seg >= SEG_FIRST_GARMENT).any():
+        if not ((seg >= SEG_FIRST_GARMENT) & (seg <= SEG_LAST_GARMENT)).any():   # hair or a bag is no garment
             return "coverage", "no garment pixel in the segmentation"
     missing_spec = _missing_keys(s.meta, REQUIRED_SPEC)
     if missing_spec:

@@ -34,6 +34,23 @@ class DrapeOutcome:
     reasons: list[str] = field(default_factory=list)
     seconds: float = 0.0
     cached: bool = False
+    placement: object | None = None  # accessories/place.Placement: the items, hems moved off the shoes
+
+
+def draped_scene(out: DrapeOutcome, avatar, thickness: bool = True):
+    """The scene of a passing drape: body, garments (hems moved off the shoes) and the placed
+    accessories, as the worker renders it (benchmarks build the same one through here)."""
+    from cloth_render.sample import compose
+
+    pl = out.placement
+    return compose.build_scene(out.body, avatar.faces, avatar.uv[avatar.face_uv],
+                               pl.garments if pl is not None else out.result.garments,
+                               compose.thickness_of(out.spec.outfit, thickness), pl.items if pl is not None else ())
+
+
+def panel_groups(out: DrapeOutcome) -> tuple[int, ...]:
+    """Texture groups per garment of a passing drape (what draw_variant draws textures for)."""
+    return tuple(int(g.panel_group.max()) + 1 if len(g.panel_group) else 1 for g in out.result.garments)
 
 
 def drape_settings(cfg: RunConfig) -> DrapeSection:
@@ -69,6 +86,11 @@ def simulate_group(cfg: RunConfig, libs: Libraries, group: int) -> DrapeOutcome:
             out.reasons.append(f"attempt {attempt}: {exc}")
             continue
         out.spec, out.body, out.result = spec, frames[-1], result
+        if spec.accessories is not None:
+            from cloth_render.accessories.place import place
+
+            # here, beside the drape (the side process overlaps Cycles), not in the render loop
+            out.placement = place(spec.accessories, avatar, spec.body, frames[-1], result.garments)
         break
     out.seconds = time.perf_counter() - t0
     return out

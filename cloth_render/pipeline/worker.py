@@ -16,9 +16,9 @@ from pathlib import Path
 
 from cloth_render.config import RunConfig
 from cloth_render.dataset import denoise, intrinsics, shards
-from cloth_render.dataset.passes import Pass
+from cloth_render.dataset.passes import Pass, seg_names
 from cloth_render.pipeline import faults
-from cloth_render.pipeline.drape_jobs import DrapeOutcome, Prefetcher, simulate_group
+from cloth_render.pipeline.drape_jobs import DrapeOutcome, Prefetcher, draped_scene, panel_groups, simulate_group
 from cloth_render.pipeline.run_dir import RunDir, software_versions
 from cloth_render.sample import compose
 from cloth_render.sample.seeding import sample_key
@@ -78,12 +78,14 @@ class Worker:
 
     # ------------------------------------------------------------- renders
     def render_sample(self, bscene, dscene, drape: DrapeSpec, groups: tuple[int, ...], index: int, timing: Timing,
-                      fit: list[dict] | None = None):
+                      fit: list[dict] | None = None, accessories: dict | None = None):
         """Render one index; returns encoded members, or None after max_attempts.
 
-        fit: the measured ease and fit class of each garment (garments/fit.py), for the JSON."""
+        fit: the measured ease and fit class of each garment (garments/fit.py), for the JSON;
+        accessories: what was placed (accessories/place.py), for the JSON."""
+        items = tuple(dscene.item_parts.items())
         for attempt in range(self.cfg.run.max_attempts):
-            v = draw_variant(self.cfg, self.libs, index, drape, groups, attempt)
+            v = draw_variant(self.cfg, self.libs, index, drape, groups, attempt, items)
             t0 = time.perf_counter()
             var, realised = compose.variant(drape, v, dscene, self.libs.textures, self.cfg.render.resolution)
             bscene.apply(var)
@@ -112,6 +114,8 @@ class Worker:
             # "split": the drape's train/val/test (shards.SPLIT_FIELD; index.json copies it)
             meta = {"spec": spec.to_dict(), "split": split_of(self.cfg, index), "realised": realised,
                     "fit": list(fit or []), "versions": self.versions,
+                    "labels": {str(k): n for k, n in seg_names(len(groups), dscene.item_parts).items()},
+                    "accessories": accessories or {},
                     "identity": {"max_rel_error_float32": raw.max_rel_error,
                                  "max_rel_error_stored": stored.max_rel_error},
                     "seconds": {"cycles": res.seconds_cycles, "denoise": seconds_denoise}}
@@ -163,7 +167,7 @@ class Worker:
                 self.prefetcher.submit(g)
         for group, indices in by_group.items():
             outcome = self.drape_outcome(group, timing)
-            drape_spec, body, result = outcome.spec, outcome.body, outcome.result
+            drape_spec, result = outcome.spec, outcome.result
             if drape_spec is None:
                 for i in indices:
                     self.run.reject(i, "drape failed the quality gates", {"detail": "; ".join(outcome.reasons)})
@@ -171,17 +175,19 @@ class Worker:
                         on_sample()
                 continue
             t0 = time.perf_counter()
-            avatar = self.avatar
-            dscene = compose.build_scene(body, avatar.faces, avatar.uv[avatar.face_uv], result.garments,
-                                         compose.thickness_of(drape_spec.outfit, self.cfg.garments.thickness))
+            pl = outcome.placement
+            dscene = draped_scene(outcome, self.avatar, self.cfg.garments.thickness)
             bscene = BlenderScene(dscene.desc, self.cfg.render, self.passes)
-            groups = tuple(int(g.panel_group.max()) + 1 if len(g.panel_group) else 1 for g in result.garments)
+            groups = panel_groups(outcome)
             fit = [dict(g.fit, model_id=g.model_id) for g in result.garments]
+            acc = pl.to_dict() if pl is not None else None
+            for why in (pl.dropped if pl is not None else []):
+                self.run.log("accessory_dropped", group=group, reason=why)
             timing.add("build", t0)
             try:
                 for i in indices:
                     faults.maybe("sample", index=i)
-                    members = self.render_sample(bscene, dscene, drape_spec, groups, i, timing, fit)
+                    members = self.render_sample(bscene, dscene, drape_spec, groups, i, timing, fit, acc)
                     t0 = time.perf_counter()
                     if members is None:
                         self.run.reject(i, "render failed the identity check")

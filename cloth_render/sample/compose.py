@@ -3,11 +3,11 @@
 from __future__ import annotations
 
 from collections.abc import Sequence
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 
 import numpy as np
 
-from cloth_render.dataset.passes import SEG_FIRST_GARMENT, SEG_SKIN
+from cloth_render.dataset.passes import SEG_ACCESSORIES, SEG_FIRST_GARMENT, SEG_SKIN
 from cloth_render.sample import camera as cam
 from cloth_render.sample.spec import DrapeSpec, VariantSpec
 from cloth_render.scene.desc import (
@@ -26,6 +26,7 @@ BODY = "body"
 # Skin and cloth are matte; Oren-Nayar roughness keeps them diffuse-only (the identity holds).
 SKIN_ROUGHNESS = 0.5
 CLOTH_ROUGHNESS = 0.8
+HAIR_ROUGHNESS = 0.5       # hair is diffuse too: strands come from its geometry and albedo
 
 
 def garment_name(i: int) -> str:
@@ -40,6 +41,7 @@ class DrapedScene:
     radius_garments: float
     centre_body: np.ndarray
     radius_body: float
+    item_parts: dict[str, tuple[str, ...]] = field(default_factory=dict)   # accessory kind -> part names
 
 
 def bounding_sphere(points: np.ndarray) -> tuple[np.ndarray, float]:
@@ -56,9 +58,10 @@ def thickness_of(outfit, enabled: bool = True) -> list[float]:
 
 
 def build_scene(body_vertices: np.ndarray, body_faces: np.ndarray, body_uv: np.ndarray,
-                garments: list, thickness_m: Sequence[float] = ()) -> DrapedScene:
+                garments: list, thickness_m: Sequence[float] = (), items: Sequence = ()) -> DrapedScene:
     """body_uv: (M, 3, 2) per corner; garments: DrapedGarment objects (docs/CONTRACTS.md);
-    thickness_m: each garment's cloth thickness (scene/shell.py; missing or 0 = a sheet)."""
+    thickness_m: each garment's cloth thickness (scene/shell.py; missing or 0 = a sheet);
+    items: placed accessories (accessories/place.PlacedItem), one mesh and label per kind."""
     meshes = [MeshDesc(BODY, np.asarray(body_vertices, np.float32), np.asarray(body_faces, np.int32),
                        SEG_SKIN, uv=np.asarray(body_uv, np.float32))]
     for i, g in enumerate(garments):
@@ -74,7 +77,40 @@ def build_scene(body_vertices: np.ndarray, body_faces: np.ndarray, body_uv: np.n
     cloth = np.concatenate([m.vertices for m in meshes[1:]]) if garments else meshes[0].vertices
     cg, rg = bounding_sphere(cloth)
     cb, rb = bounding_sphere(meshes[0].vertices)
-    return DrapedScene(SceneDesc(meshes), cg, rg, cb, rb)
+    parts = {}
+    for it in items:     # after the framing: the camera frames the garments (or body) as before
+        m = it.mesh
+        meshes.append(MeshDesc(it.kind, np.asarray(m.vertices, np.float32), np.asarray(m.faces, np.int32),
+                               SEG_ACCESSORIES[it.kind], uv=np.asarray(m.uv, np.float32),
+                               material_index=np.asarray(m.part, np.int32)))
+        parts[it.kind] = tuple(m.parts)
+    return DrapedScene(SceneDesc(meshes), cg, rg, cb, rb, parts)
+
+
+def texture_material(c, textures: TextureLibrary, roughness: float, stitch=None) -> Material:
+    """A texture choice as a diffuse material (UVs in metres, as on the flats)."""
+    entry = textures.by_id(c.texture_id)
+    m = np.asarray(uv_transform(c, entry), float)
+    return Material(f"{c.texture_id}", texture=str(entry.path), colour_space=entry.colour_space,
+                    uv_transform=tuple(tuple(float(x) for x in row) for row in m),
+                    roughness=roughness, stitch=stitch)
+
+
+def item_materials(drape: DrapeSpec, v: VariantSpec, scene: DrapedScene, textures: TextureLibrary) -> dict:
+    """Each placed accessory's materials by part: hair takes the drape's hair albedo, every
+    other part its variant's texture."""
+    mats = {}
+    choices = dict(v.accessory_textures)
+    for kind, parts in scene.item_parts.items():
+        if kind not in choices or len(choices[kind]) != len(parts):
+            got = len(choices[kind]) if kind in choices else "no"
+            raise ValueError(f"{kind}: {len(parts)} parts but {got} texture choices in the variant "
+                             "(draw_variant(..., items=scene.item_parts.items()) draws them)")
+        hair = tuple(drape.accessories.hair_albedo) if drape.accessories is not None else (0.1, 0.07, 0.05)
+        mats[kind] = tuple(Material("hair", hair, roughness=HAIR_ROUGHNESS) if part == "hair"
+                           else texture_material(c, textures, CLOTH_ROUGHNESS)
+                           for part, c in zip(parts, choices[kind]))
+    return mats
 
 
 def variant(drape: DrapeSpec, v: VariantSpec, scene: DrapedScene, textures: TextureLibrary,
@@ -88,16 +124,9 @@ def variant(drape: DrapeSpec, v: VariantSpec, scene: DrapedScene, textures: Text
         n_groups = int(mesh.material_index.max()) + 1 if len(mesh.faces) else 1
         if len(choices) < n_groups:
             raise ValueError(f"{name}: {n_groups} panel groups but only {len(choices)} texture choices")
-        group_mats = []
-        for k in range(n_groups):
-            c = choices[k]
-            entry = textures.by_id(c.texture_id)
-            m = np.asarray(uv_transform(c, entry), float)
-            group_mats.append(Material(f"{c.texture_id}", texture=str(entry.path), colour_space=entry.colour_space,
-                                       uv_transform=tuple(tuple(float(x) for x in row) for row in m),
-                                       roughness=CLOTH_ROUGHNESS,
-                                       stitch=v.stitches[gi] if gi < len(v.stitches) else None))
-        mats[name] = tuple(group_mats)
+        stitch = v.stitches[gi] if gi < len(v.stitches) else None
+        mats[name] = tuple(texture_material(choices[k], textures, CLOTH_ROUGHNESS, stitch) for k in range(n_groups))
+    mats.update(item_materials(drape, v, scene, textures))
     if v.camera.framing == "body":
         centre, radius = scene.centre_body, scene.radius_body
     else:

@@ -3,7 +3,8 @@
 Sample i belongs to drape group i // renders_per_drape. The group's drape
 (body, pose, outfit) is drawn from hash(drape seed, "drape", group, attempt) and its
 train/val/test split from hash(drape seed, "split", group), where the drape seed is
-run.drape_seed or else run.seed; the sample's variant (textures, thread, lights,
+run.drape_seed or else run.seed (its accessories, sample/accessories.py, from the drape's
+own seed; heeled shoes raise the pose's heels); the sample's variant (textures, thread, lights,
 camera, render seed) from hash(run seed, "variant", i, attempt). Nothing here
 touches Blender, so specs can be drawn, diffed and tested anywhere; the worker
 only realises them.
@@ -22,6 +23,8 @@ from cloth_render.config import RunConfig
 from cloth_render.garments.catalogue import Catalogue, draw_outfit, load_catalogue
 from cloth_render.garments.spec import OutfitSpec
 from cloth_render.sample import seeding
+from cloth_render.accessories.odds import load_odds
+from cloth_render.sample.accessories import AccessorySpec, draw_accessories
 from cloth_render.sample.camera import CameraSpec, draw_camera
 from cloth_render.sample.lighting import LightingSpec, draw_lighting
 from cloth_render.sample.seeding import sample_key
@@ -62,15 +65,21 @@ class DrapeSpec:
     body: BodySpec
     pose: PoseSpec
     outfit: OutfitSpec
+    accessories: AccessorySpec | None = None     # None: samples made before accessories existed
 
     def to_dict(self) -> dict[str, Any]:
-        return {"group": self.group, "attempt": self.attempt, "seed": self.seed,
-                "body": self.body.to_dict(), "pose": self.pose.to_dict(), "outfit": self.outfit.to_dict()}
+        d = {"group": self.group, "attempt": self.attempt, "seed": self.seed,
+             "body": self.body.to_dict(), "pose": self.pose.to_dict(), "outfit": self.outfit.to_dict()}
+        if self.accessories is not None:
+            d["accessories"] = self.accessories.to_dict()
+        return d
 
     @staticmethod
     def from_dict(d: dict) -> "DrapeSpec":
+        acc = d.get("accessories")
         return DrapeSpec(d["group"], d["attempt"], d["seed"], BodySpec.from_dict(d["body"]),
-                         PoseSpec.from_dict(d["pose"]), OutfitSpec.from_dict(d["outfit"]))
+                         PoseSpec.from_dict(d["pose"]), OutfitSpec.from_dict(d["outfit"]),
+                         AccessorySpec.from_dict(acc) if acc is not None else None)
 
 
 @dataclass(frozen=True)
@@ -85,19 +94,25 @@ class VariantSpec:
     render_seed: int
     # stitches[g]: garment g's visible thread, None where none shows (sample/stitching.py)
     stitches: tuple[Stitch | None, ...] = ()
+    # (item kind, one texture per part of it) for each accessory placed on the drape
+    accessory_textures: tuple[tuple[str, tuple[TextureChoice, ...]], ...] = ()
 
     def to_dict(self) -> dict[str, Any]:
-        return {"index": self.index, "attempt": self.attempt, "seed": self.seed,
-                "textures": [[c.to_dict() for c in g] for g in self.textures],
-                "lighting": self.lighting.to_dict(), "camera": self.camera.to_dict(),
-                "render_seed": self.render_seed, "stitches": [stitch_to_dict(x) for x in self.stitches]}
+        d = {"index": self.index, "attempt": self.attempt, "seed": self.seed,
+             "textures": [[c.to_dict() for c in g] for g in self.textures],
+             "lighting": self.lighting.to_dict(), "camera": self.camera.to_dict(),
+             "render_seed": self.render_seed, "stitches": [stitch_to_dict(x) for x in self.stitches]}
+        if self.accessory_textures:
+            d["accessory_textures"] = {k: [c.to_dict() for c in cs] for k, cs in self.accessory_textures}
+        return d
 
     @staticmethod
     def from_dict(d: dict) -> "VariantSpec":
         tex = tuple(tuple(TextureChoice.from_dict(c) for c in g) for g in d["textures"])
+        acc = tuple((k, tuple(TextureChoice.from_dict(c) for c in cs)) for k, cs in d.get("accessory_textures", {}).items())
         return VariantSpec(d["index"], d["attempt"], d["seed"], tex, LightingSpec.from_dict(d["lighting"]),
                            CameraSpec.from_dict(d["camera"]), d["render_seed"],
-                           tuple(stitch_from_dict(x) for x in d.get("stitches", [])))
+                           tuple(stitch_from_dict(x) for x in d.get("stitches", [])), acc)
 
 
 @dataclass(frozen=True)
@@ -158,12 +173,24 @@ def draw_drape(cfg: RunConfig, libs: Libraries, group: int, attempt: int = 0) ->
 
     pose, _ = draw_fitting_pose(seeding.rng(seed, "pose"), body, libs.poses)
     outfit = draw_outfit(seeding.rng(seed, "outfit"), libs.garments)
-    return DrapeSpec(group, attempt, seed, body, pose, outfit)
+    accessories = draw_accessories(seed, load_odds(cfg.resolve(cfg.accessories.odds)), cfg.accessories)
+    if accessories.shoes is not None:
+        # heeled shoes stand the foot heel-up: the drape is simulated on that pose
+        from cloth_render.accessories.place import with_heels  # needs Anny: workers only
+
+        pose = with_heels(pose, body, accessories.shoes)
+    return DrapeSpec(group, attempt, seed, body, pose, outfit, accessories)
+
+
+# accessory parts that take a single colour (a sole, a strap); the others any texture
+SOLID_PARTS = frozenset({"sole", "heel", "strap", "band", "tie"})
 
 
 def draw_variant(cfg: RunConfig, libs: Libraries, index: int, drape: DrapeSpec,
-                 panel_groups: tuple[int, ...], attempt: int = 0) -> VariantSpec:
-    """panel_groups[g]: texture groups of garment g (from its flats; known once draped)."""
+                 panel_groups: tuple[int, ...], attempt: int = 0,
+                 items: tuple[tuple[str, tuple[str, ...]], ...] = ()) -> VariantSpec:
+    """panel_groups[g]: texture groups of garment g (from its flats; known once draped);
+    items: (kind, part names) of each accessory placed on the drape (accessories/place.py)."""
     if len(panel_groups) != len(drape.outfit.garments):
         raise ValueError(f"{len(panel_groups)} panel-group counts for {len(drape.outfit.garments)} garments")
     seed = seeding.derive_seed(cfg.run.seed, "variant", index, attempt)
@@ -177,12 +204,17 @@ def draw_variant(cfg: RunConfig, libs: Libraries, index: int, drape: DrapeSpec,
                         rotation_range=tcfg.rotation_deg)
             for _ in range(n_groups)))
     sg = seeding.rng(seed, "stitching")   # own stream: thread settings never shift the other draws
+    ga = seeding.rng(seed, "accessory_textures")   # own stream too: a dropped item shifts nothing else
+    acc = tuple((kind, tuple(draw_choice(ga, libs.textures, single_colour=True if part in SOLID_PARTS else None,
+                                         scale_range=tcfg.scale, rotation_range=tcfg.rotation_deg)
+                             for part in parts)) for kind, parts in items)
     return VariantSpec(
         index=index, attempt=attempt, seed=seed, textures=tuple(textures),
         lighting=draw_lighting(seeding.rng(seed, "lighting"), cfg.lighting),
         camera=draw_camera(seeding.rng(seed, "camera"), cfg.camera),
         render_seed=seeding.derive_seed(seed, "cycles") % (2 ** 31),
         stitches=tuple(draw_stitch(sg, cfg.stitching) for _ in panel_groups),
+        accessory_textures=acc,
     )
 
 

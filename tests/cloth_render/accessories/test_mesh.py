@@ -2,6 +2,7 @@ import numpy as np
 import pytest
 
 from cloth_render.accessories.mesh import (
+    ClothSurface,
     ItemMesh,
     TriangleSurface,
     assemble,
@@ -86,3 +87,28 @@ def test_assemble_labels_parts_and_drops_unused_vertices():
     m = assemble("bag", "x", [("body", (v, f[:2], uv[:2])), ("strap", (v, f[2:], uv[2:])), ("body", piece)])
     assert m.parts == ("body", "strap") and len(m.part_faces("strap")) == len(f) - 2
     assert len(m.vertices) == len(np.unique(f[:2])) + len(np.unique(f[2:])) + len(v)
+
+
+def test_cloth_surface_has_an_inside_only_behind_its_faces():
+    # a 1 m sheet in z = 0 facing +z, two triangles: open on all four sides like a garment's hem
+    v = np.array([[0, 0, 0], [1, 0, 0], [1, 1, 0], [0, 1, 0]], float)
+    f = np.array([[0, 1, 2], [0, 2, 3]])
+    pts = np.array([[0.5, 0.5, -0.01],     # squarely behind: inside
+                    [0.5, 0.5, 0.01],      # in front
+                    [0.3, 0.6, -0.2],      # far behind, still over the sheet
+                    [1.05, 0.5, -0.01],    # beyond the right edge, a little below its plane
+                    [-0.02, -0.02, -0.001]])  # beyond a corner
+    sd, _ = ClothSurface(v, f).signed_distance(pts)
+    np.testing.assert_allclose(sd, [-0.01, 0.01, -0.2, np.hypot(0.05, 0.01), np.sqrt(0.02**2 * 2 + 0.001**2)],
+                               atol=1e-9)
+    # the closed-surface view calls the last two inside: what dropped hair above every neckline
+    sd_closed, _ = TriangleSurface(v, f).signed_distance(pts)
+    assert (sd_closed[3:] < 0).all()
+
+
+def test_cloth_surface_interior_edge_is_not_a_border():
+    # the diagonal shared by the two faces is interior: a point behind it is inside
+    v = np.array([[0, 0, 0], [1, 0, 0], [1, 1, 0], [0, 1, 0]], float)
+    f = np.array([[0, 1, 2], [0, 2, 3]])
+    sd, _ = ClothSurface(v, f).signed_distance(np.array([[0.5, 0.5, -0.003], [0.25, 0.25, -0.003]]))
+    np.testing.assert_allclose(sd, [-0.003, -0.003], atol=1e-9)

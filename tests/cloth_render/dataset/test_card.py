@@ -248,3 +248,14 @@ def test_the_card_reader_on_the_smoke_runs_rendered_shards(reference_run, tmp_pa
         n = json.loads((root / "index.json").read_text())["shards"][path.name]["n"]
         assert r.stdout.startswith(f"{n} samples: image = albedo x shading; 64x64")
     assert card_fields.UNDOCUMENTED not in text
+
+
+def test_accessory_line_counts_samples_per_kind_and_failed_tries():
+    from collections import Counter
+
+    st = {"accessory": Counter({"(samples)": 4, "hair: bob": 3, "hair: crop": 1, "shoes: boots": 4, "bag: tote": 1}),
+          "accessory_dropped": Counter({"hair long_wavy": 2})}
+    line = card_stats.accessory_line(st)
+    assert line.startswith("accessories, samples of 4 wearing each: bag 1 (25 %), hair 4 (100 %), shoes 4 (100 %)")
+    assert "bob 3" in line and "crop 1" in line and "hair long_wavy 2" in line
+    assert card_stats.accessory_line({"accessory": Counter()}).startswith("accessories: none recorded")

@@ -71,3 +71,25 @@ def test_truncated_shard_and_index_mismatch(tmp_path):
     checks = {(pr.shard, pr.check) for pr in problems}
     assert ("shard-000002.tar", "index") in checks
     assert any(pr.shard == "shard-000001.tar" for pr in problems)
+
+
+def test_accessory_labels_are_no_garment(tmp_path):
+    """A sample whose only labels past the skin are hair and shoes has no garment in it."""
+    from cloth_render.dataset.passes import SEG_ACCESSORIES, SEG_FIRST_GARMENT, Pass, seg_names
+
+    keys = make_dataset(tmp_path, n_shards=1)
+
+    def relabel(key, members):
+        if key != keys[0]:
+            return members
+        s = shards.decode_sample(key, members)
+        seg = s.passes[Pass.SEGMENTATION].copy()
+        seg[seg >= SEG_FIRST_GARMENT] = SEG_ACCESSORIES["hair"]
+        return shards.encode_sample(shards.Sample(key, {**s.passes, Pass.SEGMENTATION: seg}, s.meta))
+
+    rewrite(tmp_path / "shards/shard-000000.tar", relabel)
+    problems, _ = validate.validate(tmp_path, progress=False)
+    assert [(p.key, p.check) for p in problems] == [(keys[0], "coverage")]
+    assert "no garment" in problems[0].detail
+    assert seg_names(2, ("hair", "shoes")) == {0: "background", 1: "skin", 2: "garment0", 3: "garment1",
+                                               10: "hair", 11: "shoes"}

@@ -74,3 +74,51 @@ def test_garments_carry_their_thread_distances_and_thickness_can_be_switched_off
                              scene, libs.textures, 96)
     assert var.materials[compose.garment_name(0)][0].stitch == draw_variant(
         cfg, libs, 0, drape, (1,) * len(drape.outfit.garments)).stitches[0]
+
+
+@dataclass
+class FakeItem:         # the fields compose reads from an accessories/place.PlacedItem
+    kind: str
+    mesh: object
+
+
+@dataclass
+class FakeItemMesh:
+    vertices: np.ndarray
+    faces: np.ndarray
+    uv: np.ndarray
+    part: np.ndarray
+    parts: tuple
+
+
+def test_accessories_get_their_labels_parts_and_materials_without_moving_the_camera(smoke_setup):
+    from cloth_render.dataset.passes import SEG_ACCESSORIES
+
+    cfg, libs = smoke_setup
+    drape = draw_drape(cfg, libs, 0)
+    n = len(drape.outfit.garments)
+    bv, bf, buv, _ = box((-0.2, -0.1, 0.0), (0.2, 0.1, 1.7))
+    garments = [FakeGarment(*box((-0.25, -0.15, 0.8), (0.25, 0.15, 1.2))) for _ in range(n)]
+    hv, hf, huv, hpart = box((-0.1, -0.1, 1.6), (0.1, 0.1, 1.8), groups=2)
+    sv, sf, suv, spart = box((-0.1, -0.15, 0.0), (0.1, 0.15, 0.08), groups=3)
+    items = [FakeItem("hair", FakeItemMesh(hv, hf, huv, hpart, ("hair", "tie"))),
+             FakeItem("shoes", FakeItemMesh(sv, sf, suv, spart, ("sole", "upper", "heel")))]
+    plain = compose.build_scene(bv, bf, buv, garments)
+    scene = compose.build_scene(bv, bf, buv, garments, items=items)
+    labels = [m.seg_label for m in scene.desc.meshes]
+    assert labels[-2:] == [SEG_ACCESSORIES["hair"], SEG_ACCESSORIES["shoes"]]
+    assert len(set(labels)) == len(labels)        # no accessory shares a garment's or the skin's label
+    assert scene.item_parts == {"hair": ("hair", "tie"), "shoes": ("sole", "upper", "heel")}
+    # the framing is the garments' (and the body's), as without the items
+    np.testing.assert_allclose(scene.centre_garments, plain.centre_garments)
+    assert scene.radius_body == plain.radius_body
+    v = draw_variant(cfg, libs, 0, drape, tuple(1 for _ in range(n)), items=tuple(scene.item_parts.items()))
+    var, _ = compose.variant(drape, v, scene, libs.textures, 96)
+    hair, tie = var.materials["hair"]
+    assert hair.texture is None and tie.texture       # hair: the drape's albedo; the tie: a texture
+    assert hair.roughness == compose.HAIR_ROUGHNESS
+    assert len(var.materials["shoes"]) == 3 and all(m.texture for m in var.materials["shoes"])
+    # a variant drawn without the items has no texture for them: one clear error, not a grey shoe
+    bare = draw_variant(cfg, libs, 0, drape, tuple(1 for _ in range(n)))
+    with pytest.raises(ValueError, match="hair: 2 parts but no texture choices"):
+        compose.variant(drape, bare, scene, libs.textures, 96)

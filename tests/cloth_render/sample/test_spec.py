@@ -85,3 +85,32 @@ def test_thread_follows_the_stitching_probability_and_never_shifts_other_draws(s
     assert SampleSpec.from_dict(d).variant.stitches == b.variant.stitches
     del d["variant"]["stitches"]
     assert SampleSpec.from_dict(d).variant.stitches == ()
+
+
+def test_drapes_carry_accessories_and_heels_raise_the_pose(smoke_setup):
+    from dataclasses import replace
+
+    from cloth_render.accessories.shoes import SHOE_TYPES
+    from cloth_render.sample.spec import DrapeSpec, draw_drape
+
+    cfg, libs = smoke_setup
+    no_shoes = replace(cfg, accessories=replace(cfg.accessories, shoes=False))
+    heeled = flat = 0
+    for g in range(40):
+        d = draw_drape(cfg, libs, g)
+        assert d.accessories is not None and d.accessories.hair_style and d.accessories.shoes
+        assert DrapeSpec.from_dict(json.loads(json.dumps(d.to_dict()))) == d
+        bare = draw_drape(no_shoes, libs, g)
+        # switching shoes off changes nothing but the shoes and (for heels) the feet
+        assert (bare.body, bare.outfit, bare.accessories.hair_style) == (d.body, d.outfit, d.accessories.hair_style)
+        changed = {b for b in set(d.pose.rotations_deg) | set(bare.pose.rotations_deg)
+                   if d.pose.rotations_deg.get(b) != bare.pose.rotations_deg.get(b)}
+        if SHOE_TYPES[d.accessories.shoes].heel_m:
+            heeled += 1
+            assert {"foot.L", "foot.R"} <= changed and all(b.split(".")[0] in ("foot",) or "toe" in b
+                                                           for b in changed), changed
+            assert d.pose.rotations_deg["foot.L"][0] > bare.pose.rotations_deg.get("foot.L", (0, 0, 0))[0]
+        else:
+            flat += 1
+            assert not changed
+    assert heeled and flat

@@ -4,7 +4,7 @@ import pytest
 from cloth_render.accessories.colours import draw_hair_colour, melanin_albedo
 from cloth_render.textures.colour import ALBEDO_MAX, ALBEDO_MIN
 from cloth_render.accessories.odds import Odds
-from cloth_render.accessories.spec import AccessorySpec, draw_accessories
+from cloth_render.sample.accessories import AccessorySpec, draw_accessories
 from cloth_render.config import AccessorySection
 from cloth_render.configio import ConfigError, from_dict
 
@@ -19,8 +19,7 @@ def test_same_seed_same_accessories_and_round_trip():
 
 
 def test_odds_are_the_measured_ones():
-    cfg = AccessorySection()
-    specs = [draw_accessories(s, ODDS, cfg) for s in range(3000)]
+    specs = [draw_accessories(s, ODDS, AccessorySection(scarves=True)) for s in range(3000)]
     for name, p in (("bag", 0.4), ("scarf", 0.2), ("hat", 0.1)):
         share = np.mean([getattr(s, name) not in (None, False) for s in specs])
         assert abs(share - p) < 3.5 * np.sqrt(p * (1 - p) / len(specs)), name
@@ -36,11 +35,11 @@ def test_hat_odds_are_kept_although_buns_take_no_hat():
 
 
 def test_switches_and_overrides_leave_the_other_draws_alone():
-    base = [draw_accessories(s, ODDS, AccessorySection()) for s in range(50)]
-    off = [draw_accessories(s, ODDS, AccessorySection(bags=False, hair=False)) for s in range(50)]
+    base = [draw_accessories(s, ODDS, AccessorySection(scarves=True)) for s in range(50)]
+    off = [draw_accessories(s, ODDS, AccessorySection(scarves=True, bags=False, hair=False)) for s in range(50)]
     assert all(o.bag is None and o.hair_style is None for o in off)
     assert [b.shoes for b in base] == [o.shoes for o in off] and [b.scarf for b in base] == [o.scarf for o in off]
-    always = [draw_accessories(s, ODDS, AccessorySection(scarf_odds=1.0)) for s in range(20)]
+    always = [draw_accessories(s, ODDS, AccessorySection(scarves=True, scarf_odds=1.0)) for s in range(20)]
     assert all(a.scarf for a in always)
 
 
