@@ -180,10 +180,16 @@ class ClothSurface(TriangleSurface):
     A closed surface has an inside everywhere; a garment has one only behind its faces. Hair
     above a neckline, or a hand below a cuff, is closest to the cloth's open edge, and the
     normal there says nothing about which side it is on: such points count as outside. A point
-    whose closest point on the sheet is on a boundary edge (an edge of one face) is outside."""
+    whose closest point on the sheet is on a boundary edge (an edge of one face) is outside.
 
-    def __init__(self, vertices: np.ndarray, faces: np.ndarray, k: int = 16):
+    body: the surface the cloth lies on. A simulated sheet can fold over on itself (a collar,
+    a hem turned up), and behind such a turned face is the outside. With a body, a point counts
+    as inside only if it is also nearer the body than the cloth point closest to it: between
+    the cloth and the body."""
+
+    def __init__(self, vertices: np.ndarray, faces: np.ndarray, k: int = 16, body=None):
         super().__init__(vertices, faces, k)
+        self.body = body
         f = np.asarray(faces)
         self.faces = f
         edges = np.sort(np.concatenate([f[:, [1, 2]], f[:, [2, 0]], f[:, [0, 1]]]), axis=1)
@@ -199,7 +205,10 @@ class ClothSurface(TriangleSurface):
         sd, normal, face, q = self._nearest(p)
         inside = np.flatnonzero(sd < 0)
         if len(inside):
-            sd[inside] = np.where(self._on_border(face[inside], q[inside]), -sd[inside], sd[inside])
+            out = self._on_border(face[inside], q[inside])
+            if self.body is not None:
+                out |= self.body.signed_distance(p[inside])[0] >= self.body.signed_distance(q[inside])[0]
+            sd[inside] = np.where(out, -sd[inside], sd[inside])
         return sd, normal
 
     def _on_border(self, face: np.ndarray, q: np.ndarray, eps: float = 1e-6) -> np.ndarray:

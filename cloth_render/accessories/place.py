@@ -91,8 +91,8 @@ def with_heels(pose, body, shoes: str):
     return replace(pose, rotations_deg=rot)
 
 
-def _surface(g) -> ClothSurface:
-    return ClothSurface(np.asarray(g.vertices, np.float64), np.asarray(g.faces))
+def _surface(g, skin: TriangleSurface) -> ClothSurface:
+    return ClothSurface(np.asarray(g.vertices, np.float64), np.asarray(g.faces), body=skin)
 
 
 def _clearances(mesh: ItemMesh, skin: TriangleSurface, cloth: list[tuple[str, ClothSurface]],
@@ -154,7 +154,7 @@ def place(spec, model, body, posed: np.ndarray, garments: list) -> Placement:
     skin = TriangleSurface(posed, model.faces)
     out = Placement(garments=list(garments))
     draped = list(garments)
-    cloth = [(f"garment{i}", _surface(g)) for i, g in enumerate(draped)]
+    cloth = [(f"garment{i}", _surface(g, skin)) for i, g in enumerate(draped)]
 
     def passes(kind: str, mesh: ItemMesh) -> PlacedItem | str:
         c = _clearances(mesh, skin, cloth, out.garments)

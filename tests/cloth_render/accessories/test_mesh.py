@@ -112,3 +112,20 @@ def test_cloth_surface_interior_edge_is_not_a_border():
     f = np.array([[0, 1, 2], [0, 2, 3]])
     sd, _ = ClothSurface(v, f).signed_distance(np.array([[0.5, 0.5, -0.003], [0.25, 0.25, -0.003]]))
     np.testing.assert_allclose(sd, [-0.003, -0.003], atol=1e-9)
+
+
+def test_behind_a_turned_over_cloth_face_is_outside_given_the_body():
+    # the body: a big box below z = 0 (its top face at z = 0, facing +z); the cloth: a sheet at
+    # z = 0.02 whose normal was turned to face the body (a fold turned over)
+    bv, bf, _ = prism(np.array([[-2, -2, 0], [2, -2, 0], [2, 2, 0], [-2, 2, 0]], float),
+                      np.array([[-2, -2, -1], [2, -2, -1], [2, 2, -1], [-2, 2, -1]], float), 2)
+    body = TriangleSurface(bv, bf)
+    v = np.array([[0, 0, 0.02], [1, 0, 0.02], [1, 1, 0.02], [0, 1, 0.02]], float)
+    f = np.array([[0, 2, 1], [0, 3, 2]])                      # normal -z: towards the body
+    far_out = np.array([[0.5, 0.5, 0.06]])                    # 4 cm outside the cloth
+    assert ClothSurface(v, f).signed_distance(far_out)[0][0] == pytest.approx(-0.04)
+    assert ClothSurface(v, f, body=body).signed_distance(far_out)[0][0] == pytest.approx(0.04)
+    # a point truly between this cloth and the body stays inside whatever the face's normal
+    between = np.array([[0.5, 0.5, 0.01]])
+    v_up, f_up = v, f[:, ::-1]
+    assert ClothSurface(v_up, f_up, body=body).signed_distance(between)[0][0] == pytest.approx(-0.01)

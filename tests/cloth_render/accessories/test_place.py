@@ -75,15 +75,20 @@ def test_long_hair_a_bag_and_a_hat_lie_over_a_shirt(person):
     assert pl.to_dict()["items"][0]["kind"] == "shoes"
 
 
-def test_a_hood_sends_long_hair_to_a_shorter_style_or_leaves_it_off(person):
+def test_hair_that_cannot_clear_the_cloth_gives_way_to_a_shorter_style(person, monkeypatch):
+    """With the push-out switched off, long hair lies inside a loose shirt: the gate must catch
+    it and a shorter style (ending above the collar) take its place; everyone keeps hair."""
+    from cloth_render.accessories import place as place_mod
+
     model, body, posed = person
-    an = anatomy_of(model)
-    top = shoulder_top_z(posed, an)
-    hood = shell(posed, model.faces, top - 0.10, 3.0, 0.02)      # the whole head and neck, 2 cm out
-    pl = place(spec(), model, body, posed, [hood])
-    assert pl.dropped and pl.dropped[0].startswith("hair long_straight:") and "inside garment0" in pl.dropped[0]
-    for it in pl.items:                                          # whatever is kept passes the gate
-        assert gate_holds(it, posed, model.faces, [hood]), it.mesh.name
+    top = shoulder_top_z(posed, anatomy_of(model))
+    shirt = shell(posed, model.faces, 0.9, top - 0.02, 0.025)   # loose, open at the neck
+    monkeypatch.setattr(place_mod, "push_out", lambda item, *a, **k: item)
+    pl = place(spec(), model, body, posed, [shirt])
+    assert pl.dropped[0].startswith("hair long_straight:") and "inside garment0" in pl.dropped[0]
+    hair = next(it for it in pl.items if it.kind == "hair")
+    assert hair.mesh.name in place_mod.HAIR_FALLBACK
+    assert gate_holds(hair, posed, model.faces, [shirt])
 
 
 def test_trouser_hems_fall_over_boots(person):
