@@ -43,11 +43,13 @@ OUT_OF_SCOPE = (
     "estimating skin tone, body size or fit of a real person from the labels",
     "ground truth for specular, glossy, translucent or subsurface-scattering materials: every material "
     "here is diffuse",
-    "children, hair, footwear and accessories (see Limitations)",
+    "children; hair, footwear and accessories as anything but diffuse rigid meshes (see Limitations)",
 )
 # One line each; card.py adds the measured ones (body ages, identity error, lights) beside them.
 LIMITATIONS = (
-    "no hair and no shoes yet: bodies are rendered without them",
+    "hair, shoes, bags and hats are rigid diffuse meshes placed after the drape (hair is a shell with "
+    "ridges, not strands; no hair BSDF); no scarves yet; the scene has no floor, so shoes' soles are "
+    "not stood on (docs/accessories.md)",
     "synthetic: one Blender/Cycles look (point lights + a sky hemisphere, no environment maps, no "
     "backgrounds: the film is transparent), so expect a domain gap on photos",
     "garments come from the project's parametric patterns and procedural or manifest textures only",

@@ -168,7 +168,7 @@ def test_limitations_say_what_the_data_shows(tmp_path):
     assert "within 6.0e-04 relative" in card_stats.identity_line(st)
     make_dataset(tmp_path / "d", n_shards=1, per_shard=2)
     lim = section(write_card(tmp_path / "d"), "Bias, Risks, and Limitations")
-    assert "diffuse only" in lim and "no hair and no shoes" in lim and "10 to 11 per image in these samples" in lim
+    assert "diffuse only" in lim and "rigid diffuse meshes" in lim and "10 to 11 per image in these samples" in lim
 
 
 def test_citation_and_attribution(tmp_path):
