@@ -256,20 +256,28 @@ def push_out(item: ItemMesh, surface: BodySurface, clearance_m: float, reach_m: 
         return n if along is None else along.signed_distance(q)[1]
     floor = 0.0 if along is None else 0.001
     p = np.array(item.vertices, np.float64)
+    # only moved points can become bad, so each step re-measures just the points it moved
+    active = np.flatnonzero(surface.tree.query(p)[0] <= reach_m)
     for _ in range(iterations):
-        sd, n = surface.signed_distance(p)
-        near = surface.tree.query(p)[0] <= reach_m
-        bad = (sd < clearance_m) & near
+        if not len(active):
+            break
+        sd, n = surface.signed_distance(p[active])
+        bad = sd < clearance_m
         if not bad.any():
             break
-        p[bad] += direction(p[bad], n[bad]) * np.maximum(clearance_m - sd[bad], floor)[:, None]
+        moved = active[bad]
+        p[moved] += direction(p[moved], n[bad]) * np.maximum(clearance_m - sd[bad], floor)[:, None]
+        active = moved[surface.tree.query(p[moved])[0] <= reach_m]
     # a face bridging a thin part (a forearm under a strap) can dip in between its corners:
     # its corners move out by the deficit at its centre or edge midpoints
     f = item.faces
+    faces = np.arange(len(f))       # then only the faces with a corner that moved
     for _ in range(iterations if len(f) else 0):
-        t = p[f]
+        if not len(faces):
+            break
+        t = p[f[faces]]
         samples = np.concatenate([t.mean(axis=1), 0.5 * (t + np.roll(t, 1, axis=1)).reshape(-1, 3)])
-        owner = np.concatenate([np.arange(len(f)), np.repeat(np.arange(len(f)), 3)])
+        owner = np.concatenate([faces, np.repeat(faces, 3)])
         sd, n = surface.signed_distance(samples)
         bad = (sd < 0.5 * clearance_m) & (surface.tree.query(samples)[0] <= reach_m)
         if not bad.any():
@@ -280,6 +288,7 @@ def push_out(item: ItemMesh, surface: BodySurface, clearance_m: float, reach_m: 
         np.add.at(push, corners, np.repeat(step, 3, axis=0))
         np.add.at(count, corners, 1.0)
         p += push / np.maximum(count, 1.0)[:, None]
+        faces = np.flatnonzero((count > 0)[f].any(axis=1))
     return item.moved(p)
 
 
