@@ -40,7 +40,12 @@ stitching:
   # contrasting colour (cloth_render/scene/stitching.py; docs/garments.md "Stitching")
   probability: 0.8
 drape:
-  settle_frames: 40
+  # a third of the old cost (40 settle frames, 5 solver and 5 collision steps a frame) on the
+  # 48-draw side-by-side run: median 111 -> 36 s an outfit, gates 45/48 both, fold detail kept
+  # (docs/drape_profile.md "Side by side")
+  settle_frames: 20
+  quality_steps: 3
+  collision_quality: 2
   transition_frames: 30
   hold_frames: 8
   resolution_m: 0.02
