@@ -124,7 +124,7 @@ def naive(args, tmp: Path) -> dict:
         if r.returncode != 0:
             raise SystemExit(f"naive run failed:\n{r.stdout[-3000:]}\n{r.stderr[-3000:]}")
     wall = time.perf_counter() - t0
-    return {"images": args.naive, "wall_s": wall, "per_hour": 3600 * args.naive / wall}
+    return {"images": args.naive, "wall_s": wall, "per_hour": 3600 * args.naive / wall if args.naive else 0.0}
 
 
 def bound(args, tmp: Path) -> dict:
@@ -207,7 +207,7 @@ def main() -> None:
     ap.add_argument("--resolution", type=int, default=512)
     ap.add_argument("--samples", type=int, default=64)
     ap.add_argument("--n", type=int, default=16, help="images for the pipeline (a)")
-    ap.add_argument("--naive", type=int, default=3, help="images for the naive baseline (b)")
+    ap.add_argument("--naive", type=int, default=3, help="images for the naive baseline (b); 0 skips it")
     ap.add_argument("--bound", type=int, default=8, help="images for the render-loop bound (c)")
     ap.add_argument("--renders-per-drape", type=int, default=0, help="0 = the config's value")
     ap.add_argument("--shard-size", type=int, default=0, help="0 = the config's value")
@@ -240,9 +240,10 @@ def main() -> None:
     print("     stages  : " + ", ".join(f"{k} {v:.1f}s" for k, v in sorted(a["stages"].items(), key=lambda kv: -kv[1])))
     print(f"(b) naive    : {b['images']:3d} images in {b['wall_s']:7.1f} s = {b['per_hour']:7.0f} images/hour")
     print(f"(c) bound    : {c['images']:3d} images in {c['wall_s']:7.1f} s = {c['per_hour']:7.0f} images/hour")
-    print(f"a/b = {a['per_hour'] / b['per_hour']:.2f}x   a/c = {a['per_hour'] / c['per_hour']:.2f}   "
-          f"(whole run, start-up included)")
-    print(f"a/b = {a['steady_per_hour'] / b['per_hour']:.2f}x   a/c = {a['steady_per_hour'] / c['per_hour']:.2f}   "
+    def ab(x):      # --naive 0 skips the naive baseline: no a/b
+        return f"{x / b['per_hour']:.2f}x" if b["per_hour"] else "n/a"
+    print(f"a/b = {ab(a['per_hour'])}   a/c = {a['per_hour'] / c['per_hour']:.2f}   (whole run, start-up included)")
+    print(f"a/b = {ab(a['steady_per_hour'])}   a/c = {a['steady_per_hour'] / c['per_hour']:.2f}   "
           f"(steady state, after the first shard)")
 
 
