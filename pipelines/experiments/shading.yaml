@@ -4,8 +4,9 @@
 # Renders: the main config as it is (pipelines/clointrinsics.yaml: 64 spp, render.denoise: shading,
 # stitching on, the full 17-type wardrobe), 16 renders per drape as the main job, at 256².
 #   train 768 (48 drapes), val 128 (8), test 128 (8): 64 drapes, 1024 renders, no drape in two
-#   splits (render:disjoint checks it). On 2 cores the cloth simulation sets the pace: ~200 s a
-#   drape, so ~4 h of drapes plus ~1 h of Cycles; every split resumes.
+#   splits (render:disjoint checks it). On 2 cores the cloth simulation still sets the pace: ~40-60 s
+#   a drape at the main config's drape settings (docs/drape_profile.md), so ~1 h of drapes plus
+#   ~1 h of Cycles; every split resumes.
 # Training settings are chosen on the real validation photos (0451-0500), never on the test photos.
 render:
   config: pipelines/clointrinsics.yaml

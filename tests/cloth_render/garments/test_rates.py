@@ -147,8 +147,8 @@ def test_set_overrides_the_configs_sim_settings_and_needs_a_config(tmp_path):
     base = dict(config=str(PROJECT_ROOT / "pipelines/clointrinsics.yaml"), retries=None,
                 cache_dir=str(tmp_path), resolution=0.025, frames=20)
     plain, n = rate_settings(Namespace(**base, set=[]))
-    fast, n_fast = rate_settings(Namespace(**base, set=["drape.quality_steps=3", "drape.collision_quality=2"]))
-    assert (fast.quality_steps, fast.collision_quality) == (3, 2) != (plain.quality_steps, plain.collision_quality)
+    fast, n_fast = rate_settings(Namespace(**base, set=["drape.quality_steps=4", "drape.collision_quality=3"]))
+    assert (fast.quality_steps, fast.collision_quality) == (4, 3) != (plain.quality_steps, plain.collision_quality)
     assert fast.settle_frames == plain.settle_frames and n == n_fast
     with pytest.raises(SystemExit, match="--set needs --config"):
         rate_settings(Namespace(**{**base, "config": ""}, set=["drape.quality_steps=3"]))
