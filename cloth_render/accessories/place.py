@@ -189,7 +189,7 @@ def place(spec, model, body, posed: np.ndarray, garments: list) -> Placement:
         kinds = [spec.shoes] + [k for k in SHOE_FALLBACK if k != spec.shoes and SHOE_TYPES[k].heel_m == heel]
         first_fit("shoes", [lambda k=k: shoes(k) for k in kinds])
         if not any(it.kind == "shoes" for it in out.items):
-            out.garments, out.hem_vertices_moved = draped, 0
+            out.garments, out.hem_vertices_moved, out.lift_m = draped, 0, 0.0
     if spec.hair_style is not None:
         def hair(style):
             h = build_hair(style, rest, an, posed)
