@@ -895,3 +895,51 @@ models:
   fabric: fleece
   params: {length: 0.726, chest_ease_cm: 18.099, armhole_drop_cm: 7.685, shoulder_drop_cm: 1.513, neck_ease_cm: 3.578, neck_depth_cm: 5.943, sleeve_length: 0.869, sleeve_ease_cm: 15.869, cuff_ease_cm: 7.223,
     hood_cm: 21.153, hood_flare_cm: 6.86}
+- id: scarf-000
+  type: scarf
+  fabric: chiffon
+  params: {ease_cm: 21.651, width_cm: 15.669, ends_cm: 8.899}
+- id: scarf-001
+  type: scarf
+  fabric: wool_knit
+  params: {ease_cm: 28.314, width_cm: 14.031, ends_cm: 25.278}
+- id: scarf-002
+  type: scarf
+  fabric: cotton_jersey
+  params: {ease_cm: 13.726, width_cm: 17.502, ends_cm: 3.155}
+- id: scarf-003
+  type: scarf
+  fabric: wool_knit
+  params: {ease_cm: 17.755, width_cm: 10.381, ends_cm: 9.944}
+- id: scarf-004
+  type: scarf
+  fabric: chiffon
+  params: {ease_cm: 21.852, width_cm: 16.387, ends_cm: 12.676}
+- id: scarf-005
+  type: scarf
+  fabric: cotton_jersey
+  params: {ease_cm: 21.609, width_cm: 16.97, ends_cm: 30.402}
+- id: scarf-006
+  type: scarf
+  fabric: silk
+  params: {ease_cm: 12.403, width_cm: 13.075, ends_cm: 20.668}
+- id: scarf-007
+  type: scarf
+  fabric: wool_knit
+  params: {ease_cm: 21.773, width_cm: 13.467, ends_cm: 28.859}
+- id: scarf-008
+  type: scarf
+  fabric: cotton_jersey
+  params: {ease_cm: 15.057, width_cm: 16.533, ends_cm: 46.347}
+- id: scarf-009
+  type: scarf
+  fabric: cotton_jersey
+  params: {ease_cm: 29.873, width_cm: 11.169, ends_cm: 3.103}
+- id: scarf-010
+  type: scarf
+  fabric: chiffon
+  params: {ease_cm: 20.176, width_cm: 14.019, ends_cm: 25.034}
+- id: scarf-011
+  type: scarf
+  fabric: wool_knit
+  params: {ease_cm: 19.916, width_cm: 11.551, ends_cm: 34.079}

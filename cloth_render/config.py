@@ -224,9 +224,9 @@ class AccessorySection:
     shoes: bool = True
     bags: bool = True
     hats: bool = True
-    # Scarves need the cloth simulation (a strip round the neck), which does not make them yet:
-    # on, the spec draws one at the measured odds and nothing is built (docs/accessories.md).
-    scarves: bool = False
+    # A scarf is cloth: drawn, it joins the outfit as its outermost layer and is simulated with
+    # it (garments/templates/scarf.py; docs/accessories.md "Scarves")
+    scarves: bool = True
     # None: the odds measured on CCP training photos (odds file); else this chance per drape
     bag_odds: Optional[float] = bounded(None, 0.0, 1.0)
     hat_odds: Optional[float] = bounded(None, 0.0, 1.0)

@@ -64,7 +64,11 @@ class Placement:
 
     def to_dict(self) -> dict:
         """For the sample JSON: what is on the person, what was dropped and why."""
-        return {"items": [it.to_dict() for it in self.items], "dropped": list(self.dropped),
+        # a scarf is cloth, simulated with the outfit (garments/templates/scarf.py): listed here
+        # beside the rigid items so the JSON and the dataset card name every accessory
+        cloth = [{"kind": "scarf", "name": g.model_id, "simulated": True}
+                 for g in self.garments if g.garment_type == "scarf"]
+        return {"items": [it.to_dict() for it in self.items] + cloth, "dropped": list(self.dropped),
                 "hem_vertices_moved": self.hem_vertices_moved, "shoe_lift_m": round(self.lift_m, 4),
                 "seconds": round(self.seconds, 2)}
 

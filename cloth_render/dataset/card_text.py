@@ -48,7 +48,8 @@ OUT_OF_SCOPE = (
 # One line each; card.py adds the measured ones (body ages, identity error, lights) beside them.
 LIMITATIONS = (
     "hair, shoes, bags and hats are rigid diffuse meshes placed after the drape (hair is a shell with "
-    "ridges, not strands; no hair BSDF); no scarves yet; the scene has no floor, so shoes' soles are "
+    "ridges, not strands; no hair BSDF); a scarf is simulated cloth but takes the stiffness of the "
+    "outfit's heaviest fabric, as every layer does; the scene has no floor, so shoes' soles are "
     "not stood on (docs/accessories.md)",
     "synthetic: one Blender/Cycles look (point lights + a sky hemisphere, no environment maps, no "
     "backgrounds: the film is transparent), so expect a domain gap on photos",

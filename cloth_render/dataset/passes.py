@@ -92,6 +92,12 @@ SEG_LAST_GARMENT = 9
 SEG_ACCESSORIES = {"hair": 10, "shoes": 11, "bag": 12, "hat": 13, "scarf": 14}
 
 
+def garment_label(i: int, garment_type: str) -> int:
+    """The segmentation value of garment i of an outfit: a scarf (cloth, simulated with the
+    garments, always the outermost) is an accessory and takes the scarf's label."""
+    return SEG_ACCESSORIES["scarf"] if garment_type == "scarf" else SEG_FIRST_GARMENT + i
+
+
 def seg_names(n_garments: int, kinds=()) -> dict[int, str]:
     """Label value -> what it is, for one sample's segmentation (its JSON's "labels")."""
     out = {SEG_BACKGROUND: "background", SEG_SKIN: "skin"}

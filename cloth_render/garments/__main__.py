@@ -124,11 +124,12 @@ def rate_settings(a):
     return DrapeSection(resolution_m=a.resolution, cache_dir=Path(a.cache_dir), retries=a.retries or 0), a.frames
 
 
-def cmd_rates(a) -> int:
+def cmd_rates(a, dress=None) -> int:
     """Gate pass rates per garment type (or per outfit) over random bodies, poses and models.
 
     Runs Blender (garments/rates.py). Poses are drawn as the generator draws them: a library
     pose repaired or redrawn until the body does not pass through itself (avatars/fit.py).
+    dress: (draws, catalogue) -> draws, applied to the plan (cloth_render/pipeline/rates.py).
     """
     from cloth_render.garments import rates
     from cloth_render.garments.catalogue import load_catalogue
@@ -146,6 +147,8 @@ def cmd_rates(a) -> int:
     cat = load_catalogue(a.manifest, a.fabrics)
     s, n_frames = rate_settings(a)
     draws = rates.plan(cat, a.types or cat.types, a.per_type, a.outfits, a.seed)
+    if dress is not None:
+        draws = dress(draws, cat)
     if a.only:   # the same draws as the whole table's, for these types only (a fix to one type)
         draws = [d for d in draws if d.name in a.only]
     kept = []
@@ -161,6 +164,8 @@ def cmd_rates(a) -> int:
     print(rates.table(report))
     if a.out:
         rates.write(report, Path(a.out))
+    if a.sheet:
+        print(f"wrote {rates.sheet(draws, s, n_frames, Path(a.sheet), a.sheet_top)}")
     return 0
 
 
@@ -198,6 +203,15 @@ def main(argv=None) -> int:
     ck.set_defaults(fn=cmd_check)
 
     rt = sub.add_parser("rates", help="gate pass rates and seconds per drape, per type (runs Blender)")
+    add_rates_args(rt)
+    rt.set_defaults(fn=cmd_rates)
+
+    a = p.parse_args(argv)
+    return a.fn(a)
+
+
+def add_rates_args(rt: argparse.ArgumentParser) -> None:
+    """The rates command's options (cloth_render/pipeline/rates.py takes them too)."""
     rt.add_argument("--types", nargs="*", default=[])
     rt.add_argument("--per-type", type=int, default=3)
     rt.add_argument("--only", nargs="*", default=[],
@@ -221,6 +235,10 @@ def main(argv=None) -> int:
     rt.add_argument("--seed", type=int, default=0)
     rt.add_argument("--out", default="", help="JSON report path (a Markdown table is written beside it, "
                     "and OUT.rows.jsonl: one row per finished drape, which a rerun resumes from)")
+    rt.add_argument("--sheet", default="", metavar="PNG",
+                    help="also draw every draw's drape, front and side, with its gate, on one sheet")
+    rt.add_argument("--sheet-top", type=float, default=1.0, metavar="FRACTION",
+                    help="keep this share of each sheet picture from the top (0.45: head to waist)")
     rt.add_argument("--resume", default="", metavar="ROWS_LOG",
                     help="reuse the rows of this log (e.g. a committed one from another machine) whose drape "
                     "key matches a draw; default: OUT.rows.jsonl")
@@ -233,10 +251,6 @@ def main(argv=None) -> int:
     rt.add_argument("--compare", nargs=2, default=None, metavar=("BEFORE", "AFTER"),
                     help="pair two rows logs of the same plan (two checkouts) by model and pose: the draws "
                     "fixed and broken, and the exact McNemar p-value of that split; no Blender")
-    rt.set_defaults(fn=cmd_rates)
-
-    a = p.parse_args(argv)
-    return a.fn(a)
 
 
 if __name__ == "__main__":

@@ -3,7 +3,8 @@
 A manifest lists garment *models*: a template type with fixed parameters and a fabric (so a
 model id names one reproducible garment), or an external mesh.  Outfits are drawn from it:
 a dress, or a top over a bottom, sometimes with an outer layer (jacket) over either.
-Layers: bottom 0, top 1 (worn over the waistband), dress 0, outer above the rest.
+Layers: bottom 0, top 1 (worn over the waistband), dress 0, outer above the rest; a scarf
+(drawn with the drape's accessories, not with the outfit) goes over everything.
 """
 
 from __future__ import annotations
@@ -19,7 +20,7 @@ from cloth_render.garments.spec import GarmentSpec, OutfitSpec
 from cloth_render.garments.templates import TEMPLATES
 
 GARMENTS_YAML = Path(__file__).resolve().parents[2] / "assets_manifest" / "garments.yaml"
-ROLES = ("top", "bottom", "dress", "outer")
+ROLES = ("top", "bottom", "dress", "outer", "scarf")
 
 
 @dataclass(frozen=True)
@@ -51,7 +52,9 @@ class Catalogue:
 
     @property
     def types(self) -> list[str]:
-        return sorted({m.garment_type for m in self.models})
+        """Garment types, sorted; scarves (added by accessories, not drawn in outfits) last, so
+        plans made type by type from one stream (garments rates) keep the other types' draws."""
+        return sorted({m.garment_type for m in self.models}, key=lambda t: (t == "scarf", t))
 
 
 def _fail(path, key: str, why: str):
@@ -166,6 +169,16 @@ def draw_outfit(rng: np.random.Generator, cat: Catalogue) -> OutfitSpec:
     if outers and chosen[0].role != "outer" and rng.random() < cat.outer_probability:
         chosen.append(pick(outers))
     return OutfitSpec(tuple(garment_spec(m, layer) for layer, m in enumerate(chosen)))
+
+
+def with_scarf(outfit: OutfitSpec, rng: np.random.Generator, cat: Catalogue) -> OutfitSpec:
+    """The outfit with one of the catalogue's scarves over its outermost layer (unchanged when the
+    catalogue holds none, e.g. a run restricted to other types)."""
+    scarves = cat.by_role("scarf")
+    if not scarves:
+        return outfit
+    m = scarves[int(rng.integers(len(scarves)))]
+    return OutfitSpec(outfit.garments + (garment_spec(m, len(outfit.garments)),))
 
 
 def generate_models(rng: np.random.Generator, per_type: int) -> list[dict]:

@@ -236,3 +236,37 @@ def compare_table(c: dict) -> str:
              f"{len(c['fixed'])} fixed, {len(c['broken'])} broken (exact McNemar p = {c['p_value']:.2f})"]
     lines += [f"  fixed:  {d}" for d in c["fixed"]] + [f"  broken: {d}" for d in c["broken"]]
     return "\n".join(lines)
+
+
+def sheet(draws: list[Draw], s: DrapeSection, n_frames: int, path: Path, top: float = 1.0,
+          columns: int = 3, size: int = 420) -> Path:
+    """A contact sheet of every draw's drape, front and side, labelled with its outfit and
+    gate: to look at what a table counts. Run after `run` (the drapes come from the drape
+    cache; a draw not cached yet is simulated). top: the share of the picture kept from the
+    top (0.45: head to waist)."""
+    from PIL import Image, ImageDraw
+
+    from cloth_render.avatars import get_model
+    from cloth_render.garments import preview
+    from cloth_render.garments.drape import drape
+
+    model = get_model()
+    tiles = []
+    for d in tqdm(draws, desc="sheet"):
+        frames = model.transition(d.body, d.pose, n_frames)
+        res = drape(d.outfit, frames, model.faces, s, seed=d.seed)
+        im = preview.draw_drape(frames[-1], model.faces, res.garments, size=size)
+        im = im.crop((0, 0, im.width, max(1, int(im.height * top))))
+        tile = Image.new("RGB", (im.width, im.height + 18), (255, 255, 255))
+        tile.paste(im, (0, 18))
+        verdict = "PASS" if res.gates.passed else "FAIL " + res.gates.reason
+        ImageDraw.Draw(tile).text((4, 3), f"{models_of(d)}  {d.pose.name}  {verdict}"[:110], fill=(0, 0, 0))
+        tiles.append(tile)
+    w, h = tiles[0].size
+    rows = -(-len(tiles) // columns)
+    out = Image.new("RGB", (w * min(columns, len(tiles)), h * rows), (255, 255, 255))
+    for i, t in enumerate(tiles):
+        out.paste(t, ((i % columns) * w, (i // columns) * h))
+    Path(path).parent.mkdir(parents=True, exist_ok=True)
+    out.save(path)
+    return Path(path)

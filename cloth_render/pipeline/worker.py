@@ -16,7 +16,7 @@ from pathlib import Path
 
 from cloth_render.config import RunConfig
 from cloth_render.dataset import denoise, intrinsics, shards
-from cloth_render.dataset.passes import Pass, seg_names
+from cloth_render.dataset.passes import Pass
 from cloth_render.pipeline import faults
 from cloth_render.pipeline.drape_jobs import DrapeOutcome, Prefetcher, draped_scene, panel_groups, simulate_group
 from cloth_render.pipeline.run_dir import RunDir, software_versions
@@ -114,7 +114,7 @@ class Worker:
             # "split": the drape's train/val/test (shards.SPLIT_FIELD; index.json copies it)
             meta = {"spec": spec.to_dict(), "split": split_of(self.cfg, index), "realised": realised,
                     "fit": list(fit or []), "versions": self.versions,
-                    "labels": {str(k): n for k, n in seg_names(len(groups), dscene.item_parts).items()},
+                    "labels": {str(k): n for k, n in dscene.labels.items()},
                     "accessories": accessories or {},
                     "identity": {"max_rel_error_float32": raw.max_rel_error,
                                  "max_rel_error_stored": stored.max_rel_error},

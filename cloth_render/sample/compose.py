@@ -7,7 +7,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from cloth_render.dataset.passes import SEG_ACCESSORIES, SEG_FIRST_GARMENT, SEG_SKIN
+from cloth_render.dataset.passes import SEG_ACCESSORIES, SEG_SKIN, garment_label, seg_names
 from cloth_render.sample import camera as cam
 from cloth_render.sample.spec import DrapeSpec, VariantSpec
 from cloth_render.scene.desc import (
@@ -42,6 +42,7 @@ class DrapedScene:
     centre_body: np.ndarray
     radius_body: float
     item_parts: dict[str, tuple[str, ...]] = field(default_factory=dict)   # accessory kind -> part names
+    labels: dict[int, str] = field(default_factory=dict)   # segmentation value -> what it is (the JSON's "labels")
 
 
 def bounding_sphere(points: np.ndarray) -> tuple[np.ndarray, float]:
@@ -72,7 +73,7 @@ def build_scene(body_vertices: np.ndarray, body_faces: np.ndarray, body_uv: np.n
                                            getattr(g, "details", None))], axis=2)
         v, f, corner, mi = thicken(g.vertices, g.faces, corner, g.panel_group, t)
         attrs = {name: corner[..., 2 + k] for k, name in enumerate(STITCH_ATTRIBUTES)}
-        meshes.append(MeshDesc(garment_name(i), v, f, SEG_FIRST_GARMENT + i, uv=corner[..., :2],
+        meshes.append(MeshDesc(garment_name(i), v, f, garment_label(i, g.garment_type), uv=corner[..., :2],
                                material_index=mi, corner_attributes=attrs))
     cloth = np.concatenate([m.vertices for m in meshes[1:]]) if garments else meshes[0].vertices
     cg, rg = bounding_sphere(cloth)
@@ -84,7 +85,9 @@ def build_scene(body_vertices: np.ndarray, body_faces: np.ndarray, body_uv: np.n
                                SEG_ACCESSORIES[it.kind], uv=np.asarray(m.uv, np.float32),
                                material_index=np.asarray(m.part, np.int32)))
         parts[it.kind] = tuple(m.parts)
-    return DrapedScene(SceneDesc(meshes), cg, rg, cb, rb, parts)
+    scarves = sum(g.garment_type == "scarf" for g in garments)
+    labels = seg_names(len(garments) - scarves, tuple(parts) + (("scarf",) if scarves else ()))
+    return DrapedScene(SceneDesc(meshes), cg, rg, cb, rb, parts, labels)
 
 
 def texture_material(c, textures: TextureLibrary, roughness: float, stitch=None) -> Material:

@@ -14,13 +14,13 @@ from __future__ import annotations
 
 import hashlib
 import json
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from typing import Any
 
 from cloth_render.avatars.body import BodyRanges, BodySpec, draw_body, load_body_ranges
 from cloth_render.avatars.poses import PoseLibrary, PoseSpec, load_pose_library
 from cloth_render.config import RunConfig
-from cloth_render.garments.catalogue import Catalogue, draw_outfit, load_catalogue
+from cloth_render.garments.catalogue import Catalogue, draw_outfit, load_catalogue, with_scarf
 from cloth_render.garments.spec import OutfitSpec
 from cloth_render.sample import seeding
 from cloth_render.accessories.odds import load_odds
@@ -174,6 +174,11 @@ def draw_drape(cfg: RunConfig, libs: Libraries, group: int, attempt: int = 0) ->
     pose, _ = draw_fitting_pose(seeding.rng(seed, "pose"), body, libs.poses)
     outfit = draw_outfit(seeding.rng(seed, "outfit"), libs.garments)
     accessories = draw_accessories(seed, load_odds(cfg.resolve(cfg.accessories.odds)), cfg.accessories)
+    if accessories.scarf:
+        # a scarf is cloth: it joins the outfit as its outermost layer and is simulated with it
+        outfit = with_scarf(outfit, seeding.rng(seed, "scarf_model"), libs.garments)
+        if outfit.garments[-1].garment_type != "scarf":     # no scarf model in this catalogue
+            accessories = replace(accessories, scarf=False)
     if accessories.shoes is not None:
         # heeled shoes stand the foot heel-up: the drape is simulated on that pose
         from cloth_render.accessories.place import with_heels  # needs Anny: workers only

@@ -1,7 +1,8 @@
 """Garment templates: one module per garment type, each with
 
     GARMENT_TYPE: str
-    ROLE: 'top' | 'bottom' | 'dress' | 'outer'  (what an outfit may combine it with)
+    ROLE: 'top' | 'bottom' | 'dress' | 'outer' | 'scarf'  (what an outfit may combine it with;
+          a scarf is added by the drape's accessories, catalogue.with_scarf)
     PARAM_RANGES: {name: (lo, hi)}               (parameters are drawn uniformly inside)
     build(name, params, measurements) -> GarmentFlat   (made to measure for one body)
 """
@@ -21,6 +22,7 @@ from cloth_render.garments.templates import (
     leggings,
     long_dress,
     maxi_skirt,
+    scarf,
     shirt,
     shorts,
     skirt,
@@ -34,7 +36,7 @@ from cloth_render.garments.templates import (
 # seeded stream, so a new type goes at the end and every earlier model keeps its parameters.
 TEMPLATES: dict[str, ModuleType] = {m.GARMENT_TYPE: m for m in (
     tshirt, shirt, sweater, jacket, dress, skirt, trousers, shorts,
-    tank, blazer, coat, cardigan, long_dress, maxi_skirt, jeans, leggings, hoodie)}
+    tank, blazer, coat, cardigan, long_dress, maxi_skirt, jeans, leggings, hoodie, scarf)}
 
 
 def get_template(garment_type: str) -> ModuleType:

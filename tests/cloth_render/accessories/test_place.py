@@ -103,3 +103,14 @@ def test_trouser_hems_fall_over_boots(person):
     assert sd.min() >= -INSIDE_TOLERANCE_M          # no trouser vertex inside a boot
     # the simulated garment is left as it was (the drape cache keeps it)
     assert np.array_equal(legs.vertices, shell(posed, model.faces, 0.08, 0.8, 0.010).vertices)
+
+
+def test_a_simulated_scarf_is_recorded_beside_the_rigid_items():
+    from types import SimpleNamespace
+
+    from cloth_render.accessories.place import Placement
+
+    garments = [SimpleNamespace(garment_type="coat", model_id="coat-001"),
+                SimpleNamespace(garment_type="scarf", model_id="scarf-004")]
+    assert Placement(garments=garments).to_dict()["items"] == [{"kind": "scarf", "name": "scarf-004", "simulated": True}]
+    assert Placement(garments=garments[:1]).to_dict()["items"] == []

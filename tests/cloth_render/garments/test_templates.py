@@ -4,6 +4,7 @@ import numpy as np
 import pytest
 
 from cloth_render.garments.body import BodySurface
+from cloth_render.garments.catalogue import ROLES
 from cloth_render.garments.flat import polygon_area, validate
 from cloth_render.garments.measure import Slicer, measure_body
 from cloth_render.garments.placement import place
@@ -39,11 +40,12 @@ def test_template_builds_sews_meshes_and_starts_outside_the_body(body, gtype, wh
     params = {k: lo + where * (hi - lo) for k, (lo, hi) in t.PARAM_RANGES.items()}
     flat = t.build(f"{gtype}-test", params, m)
     validate(flat)  # every seam pairs edges of matching length
-    assert flat.garment_type == gtype and t.ROLE in ("top", "bottom", "dress", "outer")
+    assert flat.garment_type == gtype and t.ROLE in ROLES
     # facings (lapels, collar) are narrow bands; every other panel is a real piece of cloth
     assert all(polygon_area(p.outline()) > (40 if p.facing else 100) for p in flat.panels)
     mesh = triangulate(flat, 2.5)
-    assert len(mesh.seam_pairs) > 0 and 300 < len(mesh.flat_cm) < 6000
+    smallest = 60 if t.ROLE == "scarf" else 300   # a snood (a scarf without ends) is ~100 vertices
+    assert len(mesh.seam_pairs) > 0 and smallest < len(mesh.flat_cm) < 6000
     x = place(mesh, flat, m, sl, surf)
     sd, _ = surf.signed_distance(x)
     assert sd.min() > 0.005  # pushed out towards half the 2 cm clearance: nothing starts inside
@@ -55,12 +57,39 @@ def test_template_builds_sews_meshes_and_starts_outside_the_body(body, gtype, wh
     assert np.percentile(ratio, 99) < 2.0
     # made to measure: the garment goes round the body with ease where it must
     names = {p.name for p in flat.panels}
-    if {"front", "back"} <= names and t.ROLE != "bottom":
+    if {"front", "back"} <= names and t.ROLE not in ("bottom", "scarf"):
         chest_y = {p.name: p for p in flat.panels}["front"].edge("side_r").points[-1][1] - 2.0
         assert width_at(flat, {"front", "back"}, chest_y) > m.chest_cm
     if gtype in ("trousers", "shorts"):
         top = max(p.outline()[:, 1].max() for p in flat.panels)
         assert width_at(flat, names, top - 8.0) > m.waist_cm
+
+
+def test_a_scarf_wraps_the_neck_loosely_and_its_ends_start_on_the_chest(body):
+    from cloth_render.garments.templates import scarf
+
+    v, f, m, sl, surf = body
+    p = {"ease_cm": 20.0, "width_cm": 14.0, "ends_cm": 40.0}
+    flat = scarf.build("scarf-test", p, m)
+    assert [q.name for q in flat.panels] == ["front", "back", "end_l", "end_r"]
+    mesh = triangulate(flat, 2.5)
+    x = place(mesh, flat, m, sl, surf, clearance=0.02)
+    names = np.array(mesh.panel_names)[mesh.vertex_panel]
+    wrap, ends = x[np.isin(names, ["front", "back"])], x[np.isin(names, ["end_l", "end_r"])]
+    # the wrap: round the neck, from just below its base up by the strip's width, nothing on the
+    # shoulders (an upright loop wider than the shoulders stood on them as a chimney)
+    assert m.neck_z - 0.07 < wrap[:, 2].min() and wrap[:, 2].max() < m.neck_z + 0.14
+    neck = v[np.abs(v[:, 2] - m.neck_z) < 0.01]
+    centre = neck[:, :2].mean(axis=0)
+    # above the neck's base it is a loop of its own length (neck girth + ease) round the neck
+    r = np.hypot(*(wrap[:, :2] - centre).T)
+    loop_r = (m.neck_cm + p["ease_cm"]) / 100 / (2 * np.pi)
+    assert loop_r - 0.02 < np.median(r[wrap[:, 2] > m.neck_z + 0.02]) < loop_r + 0.02
+    # the ends hang from the wrap's front edge down the chest, side by side in front
+    assert ends[:, 2].max() < m.neck_z and ends[:, 2].min() < m.neck_z - 0.3
+    assert (ends[:, 1] < centre[1]).all() and np.abs(ends[:, 0]).max() < m.shoulder_half_width
+    snood = scarf.build("snood-test", {**p, "ends_cm": scarf.MIN_END_CM - 1.0}, m)
+    assert [q.name for q in snood.panels] == ["front", "back"]
 
 
 def test_seams_join_the_right_panels():

@@ -3,7 +3,7 @@ from dataclasses import dataclass
 import numpy as np
 import pytest
 
-from cloth_render.dataset.passes import SEG_FIRST_GARMENT, SEG_SKIN
+from cloth_render.dataset.passes import SEG_ACCESSORIES, SEG_FIRST_GARMENT, SEG_SKIN
 from cloth_render.sample import compose
 from cloth_render.sample.spec import draw_drape, draw_variant
 
@@ -14,6 +14,7 @@ class FakeGarment:      # the fields compose reads from a DrapedGarment
     faces: np.ndarray
     uv: np.ndarray
     panel_group: np.ndarray
+    garment_type: str = "tshirt"
 
 
 def box(lo, hi, groups=1):
@@ -41,6 +42,20 @@ def test_scene_labels_materials_and_framing(smoke_setup):
     eye = np.asarray(realised["camera_location"])
     centre = scene.centre_garments if v.camera.framing == "garments" else scene.centre_body
     assert np.linalg.norm(eye - centre) > realised["subject_radius"]
+
+
+def test_a_scarf_is_cloth_but_takes_the_scarf_label():
+    bv, bf, buv, _ = box((-0.2, -0.1, 0.0), (0.2, 0.1, 1.7))
+    coat = FakeGarment(*box((-0.25, -0.15, 0.8), (0.25, 0.15, 1.2)), garment_type="coat")
+    dress = FakeGarment(*box((-0.25, -0.15, 0.8), (0.25, 0.15, 1.2)), garment_type="dress")
+    scarf = FakeGarment(*box((-0.1, -0.1, 1.4), (0.1, 0.1, 1.5)), garment_type="scarf")
+    scene = compose.build_scene(bv, bf, buv, [dress, coat, scarf])
+    assert [m.seg_label for m in scene.desc.meshes] == [SEG_SKIN, SEG_FIRST_GARMENT, SEG_FIRST_GARMENT + 1,
+                                                        SEG_ACCESSORIES["scarf"]]
+    assert scene.labels == {0: "background", 1: "skin", 2: "garment0", 3: "garment1",
+                            SEG_ACCESSORIES["scarf"]: "scarf"}
+    plain = compose.build_scene(bv, bf, buv, [dress, coat])
+    assert plain.labels == {0: "background", 1: "skin", 2: "garment0", 3: "garment1"}
 
 
 def test_too_few_texture_choices_is_an_error(smoke_setup):

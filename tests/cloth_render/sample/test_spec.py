@@ -114,3 +114,31 @@ def test_drapes_carry_accessories_and_heels_raise_the_pose(smoke_setup):
             flat += 1
             assert not changed
     assert heeled and flat
+
+
+def test_a_drawn_scarf_is_the_outfits_outermost_garment_and_nothing_else_moves(smoke_setup):
+    from dataclasses import replace
+
+    from cloth_render.garments.catalogue import Catalogue
+    from cloth_render.sample.spec import DrapeSpec, draw_drape
+
+    cfg, libs = smoke_setup
+    off = replace(cfg, accessories=replace(cfg.accessories, scarves=False))
+    always = replace(cfg, accessories=replace(cfg.accessories, scarf_odds=1.0))
+    drawn = 0
+    for g in range(40):
+        d, bare, scarfed = draw_drape(cfg, libs, g), draw_drape(off, libs, g), draw_drape(always, libs, g)
+        assert not bare.accessories.scarf and all(x.garment_type != "scarf" for x in bare.outfit.garments)
+        assert scarfed.accessories.scarf
+        *under, scarf = scarfed.outfit.garments
+        # on top of the very outfit drawn without it, one layer further out; body and pose kept
+        assert tuple(under) == bare.outfit.garments and scarf.garment_type == "scarf"
+        assert scarf.layer == len(under) and (scarfed.body, scarfed.pose) == (bare.body, bare.pose)
+        assert DrapeSpec.from_dict(json.loads(json.dumps(scarfed.to_dict()))) == scarfed
+        drawn += d.accessories.scarf
+        assert d.outfit == (scarfed.outfit if d.accessories.scarf else bare.outfit)
+    assert drawn < 40   # at the measured odds (9.8 %), not on everyone
+    # a catalogue without scarves (a run restricted to other types) draws none, and says so
+    plain = Catalogue(tuple(m for m in libs.garments.models if m.role != "scarf"), libs.garments.fabrics)
+    d = draw_drape(always, replace(libs, garments=plain), 0)
+    assert not d.accessories.scarf and all(x.garment_type != "scarf" for x in d.outfit.garments)
