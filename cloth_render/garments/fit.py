@@ -54,7 +54,10 @@ CHEST_BAND_M = 0.12
 
 
 def measured_fit(flat: GarmentFlat, role: str, m: BodyMeasurements) -> dict:
-    """{'at': 'chest'|'hip', 'ease_cm': ..., 'class': 'fitted'|'regular'|'loose'} for one body."""
+    """{'at': 'chest'|'hip', 'ease_cm': ..., 'class': 'fitted'|'regular'|'loose'} for one body;
+    {} for a scarf (it goes round the neck, not the chest or hips)."""
+    if role == "scarf":
+        return {}
     at = "hip" if role == "bottom" else "chest"
     if at == "hip":
         ease = girth_at(flat, m, m.hip_z) - m.hip_cm

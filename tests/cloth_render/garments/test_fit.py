@@ -46,10 +46,15 @@ def test_measured_ease_follows_the_pattern_parameter(body):
     assert a["at"] == "hip" and b["ease_cm"] - a["ease_cm"] == pytest.approx(hi - lo, abs=1.0)
 
 
-@pytest.mark.parametrize("gtype", sorted(TEMPLATES))
+@pytest.mark.parametrize("gtype", sorted(t for t in TEMPLATES if t != "scarf"))
 def test_every_type_measures_a_positive_ease_and_a_class(body, gtype):
     f = fit_of(gtype, body)
     assert f["class"] in FIT_CLASSES and 0.0 < f["ease_cm"] < 80.0
+
+
+def test_a_scarf_has_no_chest_or_hip_fit(body):
+    # its ends cross the chest line: measured there it read as a garment ~70 cm too tight
+    assert fit_of("scarf", body) == {}
 
 
 def test_leggings_are_fitted_and_coats_loose(body):
