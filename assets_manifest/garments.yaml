@@ -898,48 +898,48 @@ models:
 - id: scarf-000
   type: scarf
   fabric: chiffon
-  params: {ease_cm: 21.651, width_cm: 15.669, ends_cm: 8.899}
+  params: {ease_cm: 37.115, width_cm: 12.251, ends_cm: 8.899}
 - id: scarf-001
   type: scarf
   fabric: wool_knit
-  params: {ease_cm: 28.314, width_cm: 14.031, ends_cm: 25.278}
+  params: {ease_cm: 43.407, width_cm: 11.023, ends_cm: 25.278}
 - id: scarf-002
   type: scarf
   fabric: cotton_jersey
-  params: {ease_cm: 13.726, width_cm: 17.502, ends_cm: 3.155}
+  params: {ease_cm: 29.63, width_cm: 13.626, ends_cm: 3.155}
 - id: scarf-003
   type: scarf
   fabric: wool_knit
-  params: {ease_cm: 17.755, width_cm: 10.381, ends_cm: 9.944}
+  params: {ease_cm: 33.435, width_cm: 8.286, ends_cm: 9.944}
 - id: scarf-004
   type: scarf
   fabric: chiffon
-  params: {ease_cm: 21.852, width_cm: 16.387, ends_cm: 12.676}
+  params: {ease_cm: 37.305, width_cm: 12.79, ends_cm: 12.676}
 - id: scarf-005
   type: scarf
   fabric: cotton_jersey
-  params: {ease_cm: 21.609, width_cm: 16.97, ends_cm: 30.402}
+  params: {ease_cm: 37.075, width_cm: 13.227, ends_cm: 30.402}
 - id: scarf-006
   type: scarf
   fabric: silk
-  params: {ease_cm: 12.403, width_cm: 13.075, ends_cm: 20.668}
+  params: {ease_cm: 28.381, width_cm: 10.306, ends_cm: 20.668}
 - id: scarf-007
   type: scarf
   fabric: wool_knit
-  params: {ease_cm: 21.773, width_cm: 13.467, ends_cm: 28.859}
+  params: {ease_cm: 37.23, width_cm: 10.6, ends_cm: 28.859}
 - id: scarf-008
   type: scarf
   fabric: cotton_jersey
-  params: {ease_cm: 15.057, width_cm: 16.533, ends_cm: 46.347}
+  params: {ease_cm: 30.888, width_cm: 12.899, ends_cm: 46.347}
 - id: scarf-009
   type: scarf
   fabric: cotton_jersey
-  params: {ease_cm: 29.873, width_cm: 11.169, ends_cm: 3.103}
+  params: {ease_cm: 44.88, width_cm: 8.876, ends_cm: 3.103}
 - id: scarf-010
   type: scarf
   fabric: chiffon
-  params: {ease_cm: 20.176, width_cm: 14.019, ends_cm: 25.034}
+  params: {ease_cm: 35.722, width_cm: 11.014, ends_cm: 25.034}
 - id: scarf-011
   type: scarf
   fabric: wool_knit
-  params: {ease_cm: 19.916, width_cm: 11.551, ends_cm: 34.079}
+  params: {ease_cm: 35.476, width_cm: 9.163, ends_cm: 34.079}

@@ -5,12 +5,12 @@ measured on CCP training photos, cloth_render/accessories/odds.yaml) gets one as
 layer, over every collar and hood (catalogue.with_scarf), simulated with the garments.
 
 The pattern is what a wrapped scarf is made of once worn: a wrap (front and back panels sewn
-at the sides, a loose tube round the neck as tall as the strip is wide) and two ends sewn to
+at the sides, a loose loop round the neck as tall as the strip is wide) and two ends sewn to
 the wrap's front edge, hanging side by side over the chest as a knotted scarf's do. Short
-ends (`ends_cm` under MIN_END_CM) leave a snood: the wrap alone. Why not one loop started as a
-tall tube: the drape's rest shape is the sewn one, so an upright loop wider than the shoulders
-stands on them as a chimney whatever the fabric (measured: chiffon kept its cylinder round the
-head); a wrap that hugs the neck and ends that start on the chest are where the scarf ends up,
+ends (`ends_cm` under MIN_END_CM) leave a snood: the wrap alone. Why not one long loop started
+as a tall tube: the drape's rest shape is the sewn one, so an upright loop wider than the
+shoulders stands on them as a chimney whatever the fabric (measured: chiffon kept its cylinder
+round the head); a wrap round the neck and ends on the chest start where the scarf ends up,
 and the folds are the cloth's own. The cloth gates judge it with the rest of the outfit.
 """
 
@@ -23,11 +23,11 @@ GARMENT_TYPE = "scarf"
 FABRICS = ('wool_knit', 'wool_knit', 'fleece', 'cotton_jersey', 'silk', 'chiffon')  # the manifest draws from these
 ROLE = "scarf"
 PARAM_RANGES = {
-    "ease_cm": (12.0, 30.0),      # the wrap's length round the neck over the neck's girth
-    "width_cm": (10.0, 18.0),     # the strip's width: the wrap's height on the neck, each end's width
+    "ease_cm": (28.0, 45.0),      # the wrap's length round the neck over the neck's girth (see build)
+    "width_cm": (8.0, 14.0),      # the strip's width: the wrap's height on the neck, each end's width
     "ends_cm": (0.0, 55.0),       # each hanging end's length; under MIN_END_CM: no ends (a snood)
 }
-DROP_CM = 5.0        # the wrap's lower edge starts this far below the neck's base (on the collar)
+LIFT_CM = 2.0        # the wrap's lower edge starts this far above the neck's base (see build)
 MIN_END_CM = 10.0
 
 
@@ -43,7 +43,14 @@ def build(name: str, p: dict, m: BodyMeasurements) -> GarmentFlat:
     w = p["width_cm"]
     ends = p["ends_cm"] >= MIN_END_CM
     end_w = min(w, 0.35 * half)       # both ends side by side under the front of the wrap
-    wrap_at = Placement("torso", 0.0, 0.0, DROP_CM, "neck_z")   # row y = DROP_CM at the neck's base
+    # The wrap starts as a loop round the neck itself, its lower edge LIFT_CM above the neck's
+    # base, and drops onto the collar and shoulders. Started lower, its rows lay on the
+    # shoulders' cross-section (~1 m round), which the loop cannot close: its side seams started
+    # 14-22 cm open and 3 of 12 first attempts failed the seam gate (1.0-1.1 cm). The ease is
+    # what the loop needs to close round an outer layer's start too (the placement starts layer
+    # k 1.2 k cm further out): at 20 cm the side seams of a fourth layer started 7-10 cm open,
+    # at 35 cm 1.6 cm.
+    wrap_at = Placement("torso", 0.0, 0.0, -LIFT_CM, "neck_z")   # row y = -LIFT_CM at the neck's base
     if ends:
         # the front's lower edge in pieces: the two ends are sewn to the middle ones
         x = (-half / 2, -end_w, 0.0, end_w, half / 2)
@@ -54,7 +61,7 @@ def build(name: str, p: dict, m: BodyMeasurements) -> GarmentFlat:
         front_edges = _rect(half, w, ("bottom", "side_right", "top", "side_left"))
     panels = [Panel("front", front_edges, wrap_at),
               Panel("back", _rect(half, w, ("bottom", "side_right", "top", "side_left")),
-                    Placement("torso", 180.0, 0.0, DROP_CM, "neck_z"))]
+                    Placement("torso", 180.0, 0.0, -LIFT_CM, "neck_z"))]
     seams = [Seam("side_left_of_wearer", ("front", "side_right"), ("back", "side_left")),
              Seam("side_right_of_wearer", ("back", "side_right"), ("front", "side_left"))]
     if ends:
@@ -62,7 +69,7 @@ def build(name: str, p: dict, m: BodyMeasurements) -> GarmentFlat:
         span = 360.0 * end_w / m.chest_cm
         for side, centre in (("l", -end_w / 2), ("r", end_w / 2)):
             # the end's top row at the wrap's lower edge; its centre under its piece of that edge
-            at = Placement("torso", 0.0, -centre, length + DROP_CM, "neck_z", span_deg=span)
+            at = Placement("torso", 0.0, -centre, length - LIFT_CM, "neck_z", span_deg=span)
             panels.append(Panel(f"end_{side}", _rect(end_w, length, ("hem", "side_right", "top", "side_left")), at))
             seams.append(Seam(f"end_{side}", ("front", f"end_{side}"), (f"end_{side}", "top")))
     return GarmentFlat(name, GARMENT_TYPE, tuple(panels), tuple(seams))

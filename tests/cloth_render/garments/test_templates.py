@@ -69,16 +69,20 @@ def test_a_scarf_wraps_the_neck_loosely_and_its_ends_start_on_the_chest(body):
     from cloth_render.garments.templates import scarf
 
     v, f, m, sl, surf = body
-    p = {"ease_cm": 20.0, "width_cm": 14.0, "ends_cm": 40.0}
+    p = {"ease_cm": 30.0, "width_cm": 12.0, "ends_cm": 40.0}
     flat = scarf.build("scarf-test", p, m)
     assert [q.name for q in flat.panels] == ["front", "back", "end_l", "end_r"]
     mesh = triangulate(flat, 2.5)
     x = place(mesh, flat, m, sl, surf, clearance=0.02)
     names = np.array(mesh.panel_names)[mesh.vertex_panel]
     wrap, ends = x[np.isin(names, ["front", "back"])], x[np.isin(names, ["end_l", "end_r"])]
-    # the wrap: round the neck, from just below its base up by the strip's width, nothing on the
-    # shoulders (an upright loop wider than the shoulders stood on them as a chimney)
-    assert m.neck_z - 0.07 < wrap[:, 2].min() and wrap[:, 2].max() < m.neck_z + 0.14
+    # the wrap: round the neck, from just above its base up by the strip's width, nothing on the
+    # shoulders (there its side seams started 14-22 cm open; an upright loop wider than the
+    # shoulders stood on them as a chimney)
+    assert m.neck_z < wrap[:, 2].min() and wrap[:, 2].max() < m.neck_z + (scarf.LIFT_CM + p["width_cm"] + 1) / 100
+    seams = mesh.seam_pairs[np.isin(names[mesh.seam_pairs[:, 0]], ["front", "back"])
+                            & np.isin(names[mesh.seam_pairs[:, 1]], ["front", "back"])]
+    assert np.linalg.norm(x[seams[:, 0]] - x[seams[:, 1]], axis=1).max() < 0.02   # the sides start closed
     neck = v[np.abs(v[:, 2] - m.neck_z) < 0.01]
     centre = neck[:, :2].mean(axis=0)
     # above the neck's base it is a loop of its own length (neck girth + ease) round the neck
@@ -86,7 +90,7 @@ def test_a_scarf_wraps_the_neck_loosely_and_its_ends_start_on_the_chest(body):
     loop_r = (m.neck_cm + p["ease_cm"]) / 100 / (2 * np.pi)
     assert loop_r - 0.02 < np.median(r[wrap[:, 2] > m.neck_z + 0.02]) < loop_r + 0.02
     # the ends hang from the wrap's front edge down the chest, side by side in front
-    assert ends[:, 2].max() < m.neck_z and ends[:, 2].min() < m.neck_z - 0.3
+    assert ends[:, 2].max() < wrap[:, 2].min() + 0.01 and ends[:, 2].min() < m.neck_z - 0.3
     assert (ends[:, 1] < centre[1]).all() and np.abs(ends[:, 0]).max() < m.shoulder_half_width
     snood = scarf.build("snood-test", {**p, "ends_cm": scarf.MIN_END_CM - 1.0}, m)
     assert [q.name for q in snood.panels] == ["front", "back"]
