@@ -78,6 +78,17 @@ def test_two_workers_give_the_serial_result_and_a_rerun_is_all_cache_hits(tmp_pa
                         rows_log=tmp_path / "new.rows.jsonl", resume=moved)
     assert resumed == again and not (tmp_path / "c").exists()
     assert len(rates.read_log(tmp_path / "new.rows.jsonl")) == 2
+    # the contact sheet: one tile per draw from the cache (nothing simulated again), top kept
+    from PIL import Image
+    import numpy as np
+
+    sheet = np.asarray(Image.open(rates.sheet(draws, replace(s, cache_dir=tmp_path / "a"), 6, tmp_path / "s.png",
+                                              top=0.5, columns=1, size=200)))
+    full = np.asarray(Image.open(rates.sheet(draws[:1], replace(s, cache_dir=tmp_path / "a"), 6, tmp_path / "f.png",
+                                             columns=1, size=200)))
+    assert sheet.shape[0] == 2 * (int(0.5 * (full.shape[0] - 18)) + 18) and sheet.shape[1] == full.shape[1]
+    for tile in np.split(sheet, 2):
+        assert (tile[18:].min(axis=2) < 200).mean() > 0.01    # a body and a skirt drawn in each
 
 
 def test_summarize_prints_and_writes_a_logs_table_without_blender(tmp_path, capsys):
