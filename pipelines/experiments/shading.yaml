@@ -35,6 +35,18 @@ train:
   steps: 800
   threads: 2
   keep_every: 100        # validation curves (the curves stage): the length is read off them
+  # Recipe changes, each trained like ClothInNet with one setting changed and scored beside it on
+  # the validation photos (select:variants); kept only where validation F_S rises (docs/results.md):
+  variants:
+    clothinnet-sreal-bright:   # {S_real} without its darkest half (mean Y < 0.03: shading under JPEG noise)
+      model: clothinnet
+      set: [data.real_shading_min_luminance=0.03]
+    clothinnet-ad03:           # adversarial weight x3 (the paper's 0.1 is for 80 epochs at 256²)
+      model: clothinnet
+      set: [loss.lambda_ad=0.3]
+    clothinnet-grad03:         # gradient constraint x3
+      model: clothinnet
+      set: [loss.lambda_grad=0.3]
   set:
     - data.size=128
     - data.batch_size=8

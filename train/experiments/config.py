@@ -56,6 +56,14 @@ class RealSection:
 
 
 @dataclass(frozen=True)
+class Variant:
+    """A recipe change to try: trained like `model` (one of train.models) with `set` on top of
+    train.set, and scored against it on the real validation photos (train/experiments/variants.py)."""
+    model: str = "clothinnet"
+    set: tuple[str, ...] = ()
+
+
+@dataclass(frozen=True)
 class TrainSection:
     models: tuple[str, ...] = ("unet-clo", "unet-clo-ad", "clothinnet")
     steps: int = bounded(800, 1)
@@ -64,6 +72,14 @@ class TrainSection:
     # keep a checkpoint every keep_every steps and score them on the validation photos (the curves
     # stage, train.experiments.curves): where F_R and F_S stop rising sets the training length. 0: no curves
     keep_every: int = bounded(0, 0)
+    variants: dict[str, Variant] = field(default_factory=dict)
+
+    def __post_init__(self):
+        for name, v in self.variants.items():
+            if name in self.models:
+                raise ValueError(f"train.variants.{name}: the name of a model in train.models; give the variant its own")
+            if v.model not in self.models:
+                raise ValueError(f"train.variants.{name}.model: {v.model!r} is not in train.models {list(self.models)}")
 
 
 @dataclass(frozen=True)

@@ -35,7 +35,23 @@ def label(plan: Plan, spec: str) -> str:
     for m in plan.cfg.train.models:
         if spec == f"clothinnet:{checkpoint_of(plan.out, m)}":
             return MODEL_LABELS.get(m, m)
+    for name, v in plan.cfg.train.variants.items():
+        if spec == f"clothinnet:{checkpoint_of(plan.out, name)}":
+            return f"{name}: {MODEL_LABELS.get(v.model, v.model)} + {', '.join(v.set) or 'nothing'}"
     return BASELINE_LABELS.get(spec, spec)
+
+
+def variants_section(plan: Plan) -> list[str]:
+    """Each variant beside the model it starts from, on the real validation photos, with the
+    bootstrap intervals of F_R and F_S: what a recipe change is kept or dropped on."""
+    res = load_eval(plan, "variants")
+    if res is None:
+        return []
+    cols = ("F_R", "F_R_ci95_low", "F_R_ci95_high", "F_S", "F_S_ci95_low", "F_S_ci95_high", "Acc_S^ER", "Acc_S^ES")
+    return ["## Recipe variants (real validation photos, CCP 0451–0500)", "",
+            "Each trained like the model it starts from with the settings named, the same step budget and "
+            "seed; 95 % bootstrap intervals over photos. Kept only where it beats its base here.", "",
+            *table(plan, res, cols), ""]
 
 
 def fmt(v) -> str:
@@ -194,6 +210,7 @@ def write(plan: Plan, report_dir: Path, qualitative: list | None, notes: Path | 
         lines += [f"Model input size on photos, picked on the real validation photos: {s['max_side']} px "
                   f"(mean (F_R + F_S) / 2 of the three models per candidate: "
                   + ", ".join(f"{k} px {v:.4f}" for k, v in s["mean_F"].items()) + ").", ""]
+    lines += variants_section(plan)
     mit_res = load_eval(plan, "mit")
     if mit_res is not None:
         lines += ["## MIT Intrinsic Images (the four shared objects), LMSE", "",

@@ -171,16 +171,18 @@ def checkpoint_of(out: Path, model: str) -> Path:
     return model_dir(out, model) / "ckpt-last.pt"
 
 
-def fit_command(plan: Plan, model: str) -> list[str]:
+def fit_command(plan: Plan, model: str, name: str | None = None, extra: tuple[str, ...] = ()) -> list[str]:
+    """train.fit for `model` (a train.fit config) into OUT/models/<name> (default: the model's
+    name), with train.set and then `extra` (a variant's settings) as --set overrides."""
     t = plan.cfg.train
     cmd = python("train.fit", "--config", model, "--data", str(plan.out / "cache" / "train"),
-                 "--out", str(model_dir(plan.out, model)), "--resume", "auto", "--max-steps", str(t.steps))
+                 "--out", str(model_dir(plan.out, name or model)), "--resume", "auto", "--max-steps", str(t.steps))
     if t.threads:
         cmd += ["--threads", str(t.threads)]
     if model in ADVERSARIAL:   # UNet-CLO is the paper's renders-only baseline
         real = plan.out / "real" / "train"
         cmd += ["--real-images", str(real / "I_real"), "--real-shading", str(real / "S_real")]
-    for item in t.set:
+    for item in (*t.set, *extra):
         cmd += ["--set", item]
     if t.keep_every:
         cmd += ["--set", f"run.keep_every={t.keep_every}"]
@@ -192,14 +194,19 @@ def train_done(plan: Plan, model: str) -> bool:
     return p.exists() and json.loads(p.read_text()).get("steps") == plan.cfg.train.steps
 
 
+def add_training(plan: Plan, root: Path, name: str, model: str, extra: tuple[str, ...] = ()) -> None:
+    """The stage train:<name>: train.fit to the step budget (resumes), then OUT/models/<name>/done.json."""
+    def run():
+        t0 = time.perf_counter()
+        run_cmd(f"train:{name}", fit_command(plan, model, name, extra), root)
+        (model_dir(plan.out, name) / "done.json").write_text(json.dumps(
+            {"steps": plan.cfg.train.steps, "seconds_this_session": round(time.perf_counter() - t0, 1)}))
+    plan.add(f"train:{name}", lambda: train_done(plan, name), run)
+
+
 def add_train(plan: Plan, root: Path) -> None:
     for model in plan.cfg.train.models:
-        def run(m=model):
-            t0 = time.perf_counter()
-            run_cmd(f"train:{m}", fit_command(plan, m), root)
-            (model_dir(plan.out, m) / "done.json").write_text(json.dumps(
-                {"steps": plan.cfg.train.steps, "seconds_this_session": round(time.perf_counter() - t0, 1)}))
-        plan.add(f"train:{model}", lambda m=model: train_done(plan, m), run)
+        add_training(plan, root, model, model)
 
 
 # ---------------------------------------------------------------- evaluation
@@ -297,12 +304,41 @@ def add_evaluate(plan: Plan, root: Path) -> None:
         plan.add(f"evaluate:{name}", lambda p=dest, s=specs: eval_done(p, s), run)
 
 
+def variant_specs(plan: Plan) -> list[str]:
+    """The models the variants start from, then every variant: clothinnet:CKPT method specs."""
+    v = plan.cfg.train.variants
+    bases = [m for m in plan.cfg.train.models if any(x.model == m for x in v.values())]
+    return [f"clothinnet:{checkpoint_of(plan.out, n)}" for n in (*bases, *v)]
+
+
+def add_variants(plan: Plan, root: Path) -> None:
+    """train.variants: each trained like its base model with its settings added, after the main
+    models are scored; then select:variants scores bases and variants side by side on the real
+    validation photos at the chosen input size, with bootstrap intervals (OUT/eval/variants.json):
+    a change is kept only where it beats its base there, never judged on a test set."""
+    variants = plan.cfg.train.variants
+    if not variants:
+        return
+    for name, v in variants.items():
+        add_training(plan, root, name, v.model, v.set)
+    dest, specs = plan.out / "eval" / "variants.json", variant_specs(plan)
+
+    def run():
+        cmd = python("train.evaluate", "--data", str(eval_sets(plan)["real-val"][0]), "--kind", "annotated",
+                     "--out", str(dest), "--max-side", str(chosen_max_side(plan)))
+        for spec in specs:
+            cmd += ["--method", spec]
+        run_cmd("select:variants", cmd, root)
+    plan.add("select:variants", lambda: eval_done(dest, specs), run)
+
+
 def build_plan(cfg: ExperimentConfig, out: Path, root: Path) -> Plan:
     plan = Plan(cfg, out)
     add_render(plan, root)
     add_real(plan, root)
     add_train(plan, root)
     add_evaluate(plan, root)
+    add_variants(plan, root)
     return plan
 
 

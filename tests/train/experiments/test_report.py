@@ -100,3 +100,23 @@ def test_render_times_are_the_generators_and_the_data_line_names_the_overrides(t
     data = "\n".join(report.data_section(plan))
     assert "train 93 min in 2 session(s)" in data
     assert "`--set render.denoise=none`" in data and "`--set stitching.probability=0`" in data
+
+
+def test_the_variants_table_names_each_variant_and_its_base_with_the_validation_numbers(tmp_path):
+    out = tmp_path / "run"
+    cfg = exp_config.load("shading", overrides=["train.variants={dark: {model: clothinnet, "
+                                                "set: [data.real_shading_min_luminance=0.03]}}"])
+    rows = [("clothinnet", 0.71, 0.25), ("dark", 0.69, 0.31)]
+    methods = [{"method": f"clothinnet:{checkpoint_of(out, n)}",
+                "summary": {"F_R": fr, "F_S": fs, "F_R_ci95_low": fr - 0.04, "F_R_ci95_high": fr + 0.04,
+                            "F_S_ci95_low": fs - 0.05, "F_S_ci95_high": fs + 0.05, "Acc_S^ER": 0.5, "Acc_S^ES": 0.2}}
+               for n, fr, fs in rows]
+    (out / "eval").mkdir(parents=True)
+    (out / "eval" / "variants.json").write_text(json.dumps({"kind": "annotated", "methods": methods}))
+    md = report.write(Plan(cfg, out), tmp_path / "docs", None).read_text()
+    section = md.split("## Recipe variants")[1].split("\n## ")[0]
+    base = report.MODEL_LABELS["clothinnet"]
+    assert f"| dark: {base} + data.real_shading_min_luminance=0.03 | 0.6900 | 0.6500 | 0.7300 | 0.3100 |" in section
+    assert f"| {base} | 0.7100 | 0.6700 | 0.7500 | 0.2500 |" in section
+    assert "## Recipe variants" not in report.write(Plan(exp_config.load("shading"), tmp_path / "none"),
+                                                    tmp_path / "docs2", None).read_text()
