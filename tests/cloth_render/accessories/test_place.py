@@ -20,6 +20,8 @@ from cloth_render.scene.normals import vertex_normals
 class Shell:            # the fields place() reads and replaces on a DrapedGarment
     vertices: np.ndarray
     faces: np.ndarray
+    garment_type: str = "shirt"
+    model_id: str = "shirt-test"
 
 
 @pytest.fixture(scope="module")
