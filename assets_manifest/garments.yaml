@@ -897,49 +897,49 @@ models:
     hood_cm: 21.153, hood_flare_cm: 6.86}
 - id: scarf-000
   type: scarf
-  fabric: chiffon
-  params: {ease_cm: 37.115, width_cm: 12.251, ends_cm: 8.899}
+  fabric: silk
+  params: {ease_cm: 37.115, wrap_cm: 8.834, width_cm: 13.294, ends_cm: 11.794}
 - id: scarf-001
   type: scarf
-  fabric: wool_knit
-  params: {ease_cm: 43.407, width_cm: 11.023, ends_cm: 25.278}
+  fabric: chiffon
+  params: {ease_cm: 36.566, wrap_cm: 7.838, width_cm: 12.767, ends_cm: 51.574}
 - id: scarf-002
   type: scarf
-  fabric: cotton_jersey
-  params: {ease_cm: 29.63, width_cm: 13.626, ends_cm: 3.155}
+  fabric: chiffon
+  params: {ease_cm: 28.975, wrap_cm: 7.071, width_cm: 14.558, ends_cm: 2.623}
 - id: scarf-003
   type: scarf
   fabric: wool_knit
-  params: {ease_cm: 33.435, width_cm: 8.286, ends_cm: 9.944}
+  params: {ease_cm: 37.305, wrap_cm: 9.193, width_cm: 13.844, ends_cm: 28.189}
 - id: scarf-004
   type: scarf
-  fabric: chiffon
-  params: {ease_cm: 37.305, width_cm: 12.79, ends_cm: 12.676}
+  fabric: fleece
+  params: {ease_cm: 37.075, wrap_cm: 9.485, width_cm: 16.422, ends_cm: 1.233}
 - id: scarf-005
   type: scarf
-  fabric: cotton_jersey
-  params: {ease_cm: 37.075, width_cm: 13.227, ends_cm: 30.402}
+  fabric: fleece
+  params: {ease_cm: 34.388, wrap_cm: 7.126, width_cm: 16.343, ends_cm: 23.834}
 - id: scarf-006
   type: scarf
-  fabric: silk
-  params: {ease_cm: 28.381, width_cm: 10.306, ends_cm: 20.668}
+  fabric: cotton_jersey
+  params: {ease_cm: 36.92, wrap_cm: 6.679, width_cm: 18.533, ends_cm: 46.347}
 - id: scarf-007
   type: scarf
-  fabric: wool_knit
-  params: {ease_cm: 37.23, width_cm: 10.6, ends_cm: 28.859}
+  fabric: cotton_jersey
+  params: {ease_cm: 44.88, wrap_cm: 6.584, width_cm: 12.451, ends_cm: 24.982}
 - id: scarf-008
   type: scarf
-  fabric: cotton_jersey
-  params: {ease_cm: 30.888, width_cm: 12.899, ends_cm: 46.347}
+  fabric: silk
+  params: {ease_cm: 36.539, wrap_cm: 7.821, width_cm: 14.335, ends_cm: 24.188}
 - id: scarf-009
   type: scarf
-  fabric: cotton_jersey
-  params: {ease_cm: 44.88, width_cm: 8.876, ends_cm: 3.103}
+  fabric: wool_knit
+  params: {ease_cm: 38.534, wrap_cm: 9.671, width_cm: 17.614, ends_cm: 27.683}
 - id: scarf-010
   type: scarf
-  fabric: chiffon
-  params: {ease_cm: 35.722, width_cm: 11.014, ends_cm: 25.034}
+  fabric: cotton_jersey
+  params: {ease_cm: 29.752, wrap_cm: 6.901, width_cm: 13.43, ends_cm: 27.166}
 - id: scarf-011
   type: scarf
   fabric: wool_knit
-  params: {ease_cm: 35.476, width_cm: 9.163, ends_cm: 34.079}
+  params: {ease_cm: 42.972, wrap_cm: 8.496, width_cm: 16.651, ends_cm: 31.12}

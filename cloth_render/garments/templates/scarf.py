@@ -5,7 +5,7 @@ measured on CCP training photos, cloth_render/accessories/odds.yaml) gets one as
 layer, over every collar and hood (catalogue.with_scarf), simulated with the garments.
 
 The pattern is what a wrapped scarf is made of once worn: a wrap (front and back panels sewn
-at the sides, a loose loop round the neck as tall as the strip is wide) and two ends sewn to
+at the sides, a loose loop round the neck, the strip gathered to a few centimetres) and two ends sewn to
 the wrap's front edge, hanging side by side over the chest as a knotted scarf's do. Short
 ends (`ends_cm` under MIN_END_CM) leave a snood: the wrap alone. Why not one long loop started
 as a tall tube: the drape's rest shape is the sewn one, so an upright loop wider than the
@@ -24,7 +24,8 @@ FABRICS = ('wool_knit', 'wool_knit', 'fleece', 'cotton_jersey', 'silk', 'chiffon
 ROLE = "scarf"
 PARAM_RANGES = {
     "ease_cm": (28.0, 45.0),      # the wrap's length round the neck over the neck's girth (see build)
-    "width_cm": (8.0, 14.0),      # the strip's width: the wrap's height on the neck, each end's width
+    "wrap_cm": (6.0, 10.0),       # the wrap's height on the neck (the strip gathered round it; see build)
+    "width_cm": (12.0, 20.0),     # each hanging end's width (at most a third of the wrap's front)
     "ends_cm": (0.0, 55.0),       # each hanging end's length; under MIN_END_CM: no ends (a snood)
 }
 LIFT_CM = 2.0        # the wrap's lower edge starts this far above the neck's base (see build)
@@ -40,16 +41,18 @@ def _rect(w: float, h: float, names: tuple[str, str, str, str]) -> tuple[Edge, .
 
 def build(name: str, p: dict, m: BodyMeasurements) -> GarmentFlat:
     half = 0.5 * (m.neck_cm + p["ease_cm"])
-    w = p["width_cm"]
+    w = p["wrap_cm"]
     ends = p["ends_cm"] >= MIN_END_CM
-    end_w = min(w, 0.35 * half)       # both ends side by side under the front of the wrap
+    end_w = min(p["width_cm"], 0.35 * half)       # both ends side by side under the front of the wrap
     # The wrap starts as a loop round the neck itself, its lower edge LIFT_CM above the neck's
     # base, and drops onto the collar and shoulders. Started lower, its rows lay on the
     # shoulders' cross-section (~1 m round), which the loop cannot close: its side seams started
     # 14-22 cm open and 3 of 12 first attempts failed the seam gate (1.0-1.1 cm). The ease is
     # what the loop needs to close round an outer layer's start too (the placement starts layer
     # k 1.2 k cm further out): at 20 cm the side seams of a fourth layer started 7-10 cm open,
-    # at 35 cm 1.6 cm.
+    # at 35 cm 1.6 cm. The wrap is low (6-10 cm): at 8-14 cm its top edge rode up to the hairline
+    # and ears, and 6 of 9 hats and every hair style of 2 of 12 people failed the accessories'
+    # gate against it.
     wrap_at = Placement("torso", 0.0, 0.0, -LIFT_CM, "neck_z")   # row y = -LIFT_CM at the neck's base
     if ends:
         # the front's lower edge in pieces: the two ends are sewn to the middle ones

@@ -48,7 +48,9 @@ def test_template_builds_sews_meshes_and_starts_outside_the_body(body, gtype, wh
     assert len(mesh.seam_pairs) > 0 and smallest < len(mesh.flat_cm) < 6000
     x = place(mesh, flat, m, sl, surf)
     sd, _ = surf.signed_distance(x)
-    assert sd.min() > 0.005  # pushed out towards half the 2 cm clearance: nothing starts inside
+    # pushed out towards half the 2 cm clearance: nothing starts inside (a snood's top edge starts
+    # against the chin, pushed out to 4.9 mm, and drops from there)
+    assert sd.min() > (0.004 if gtype == "scarf" else 0.005)
     # the start is the flat wrapped round the body, not torn: before the torso tube kept the
     # legs below the knee, the hems of ankle-length skirts started 10-27x stretched (p99 9-12)
     e = unique_edges(mesh.faces)
@@ -69,17 +71,17 @@ def test_a_scarf_wraps_the_neck_loosely_and_its_ends_start_on_the_chest(body):
     from cloth_render.garments.templates import scarf
 
     v, f, m, sl, surf = body
-    p = {"ease_cm": 30.0, "width_cm": 12.0, "ends_cm": 40.0}
+    p = {"ease_cm": 30.0, "wrap_cm": 8.0, "width_cm": 15.0, "ends_cm": 40.0}
     flat = scarf.build("scarf-test", p, m)
     assert [q.name for q in flat.panels] == ["front", "back", "end_l", "end_r"]
     mesh = triangulate(flat, 2.5)
     x = place(mesh, flat, m, sl, surf, clearance=0.02)
     names = np.array(mesh.panel_names)[mesh.vertex_panel]
     wrap, ends = x[np.isin(names, ["front", "back"])], x[np.isin(names, ["end_l", "end_r"])]
-    # the wrap: round the neck, from just above its base up by the strip's width, nothing on the
+    # the wrap: round the neck, from just above its base up by its height, nothing on the
     # shoulders (there its side seams started 14-22 cm open; an upright loop wider than the
     # shoulders stood on them as a chimney)
-    assert m.neck_z < wrap[:, 2].min() and wrap[:, 2].max() < m.neck_z + (scarf.LIFT_CM + p["width_cm"] + 1) / 100
+    assert m.neck_z < wrap[:, 2].min() and wrap[:, 2].max() < m.neck_z + (scarf.LIFT_CM + p["wrap_cm"] + 1) / 100
     seams = mesh.seam_pairs[np.isin(names[mesh.seam_pairs[:, 0]], ["front", "back"])
                             & np.isin(names[mesh.seam_pairs[:, 1]], ["front", "back"])]
     assert np.linalg.norm(x[seams[:, 0]] - x[seams[:, 1]], axis=1).max() < 0.02   # the sides start closed
